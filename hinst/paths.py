@@ -1,0 +1,25 @@
+"""Every project folder in one place.
+
+The repository root is found from this file; ``HINST_ROOT`` overrides it (useful when the package
+is installed somewhere else but should read and write a checkout's folders).
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+ROOT = Path(os.environ.get("HINST_ROOT", Path(__file__).resolve().parent.parent))
+DATA = ROOT / "data"
+FIGURES = ROOT / "figures"
+NOTEBOOKS = ROOT / "notebooks"
+RESULTS = ROOT / "results"  # long runs and executed notebooks; not committed
+CATALOG = DATA / "objects.yaml"
+THRESHOLDS = DATA / "thresholds.json"
+HANDS = DATA / "hands"
+
+
+def ensure(path: Path) -> Path:
+    """Create ``path`` (a folder) if needed and return it."""
+    path.mkdir(parents=True, exist_ok=True)
+    return path
