@@ -1,0 +1,509 @@
+"""One pick-up episode (paper Fig. 4; "Grasping Experiment"): approach, close, lift 10 cm, carry
+sideways, hold, set down, release, retreat, with any grip controller.
+
+The task layer here moves the hand's mount along minimum-jerk segments; the controller decides
+the grip every 20 ms from the fingertip sensors. A controller's ``stable`` flag gates the arm:
+while the grasp is not stable the arm waits ("moving with tactile feedback"); the fixed-force
+baseline always reports stable once it has closed.
+
+Outcome (decided from the simulation, never from the controller's belief):
+
+* ``crushed``: the hand's squeeze on the object (sum of normal forces, mean over a 20 ms tick)
+  exceeded the object's ``crush_force_n``, at any time.
+* ``not_lifted``: the grasp never became stable, or the object never rose 2 cm.
+* ``slipped``: it rose but slid out (or ended the hold less than 5 cm up) while lifting, holding
+  or lowering.
+* ``dropped``: it was lost while being carried sideways.
+* ``toppled`` / ``not_released``: set down but fell over, or still in the hand after retreat.
+* success: none of these, and it rests on the table within 4 cm of the set-down point.
+
+"Lost" means the object's centre moved more than 3 cm from where the hand carries it (its offset
+to the palm when the grasp was made). Hinst retries after a failure it perceives itself
+(unexpected no contact, or no stable grasp in time), up to ``max_tries`` attempts; a crushed
+object or one off the table ends the episode.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from hinst.grasp import GraspConfig, GraspPlan, plan_grasp
+from hinst.instinct import GripCommand, Phase, TactileReading
+from hinst.objects import ObjectSpec
+from hinst.sensor import FingerContact, SensorConfig, TactileSensor
+
+FAILURE_MODES = ("not_lifted", "slipped", "dropped", "crushed", "toppled", "not_released")
+
+
+class GripController(Protocol):
+    name: str
+
+    def reset(self) -> None: ...
+    def retry(self) -> None: ...
+    def update(self, reading: TactileReading) -> GripCommand: ...
+
+
+@dataclass(frozen=True)
+class PickupConfig:
+    """The task's timing and geometry (seconds, metres)."""
+
+    tick_s: float = 0.02
+    settle_s: float = 0.2
+    approach_s: float = 0.9
+    grasp_timeout_s: float = 2.5
+    lift_height_m: float = 0.10
+    lift_s: float = 1.0
+    carry_distance_m: float = 0.25
+    carry_s: float = 1.5  # minimum jerk: peak acceleration 5.77 d / T^2 = 0.64 m/s^2
+    hold_s: float = 0.5
+    place_s: float = 1.0
+    release_timeout_s: float = 1.5
+    retreat_s: float = 0.5
+    max_tries: int = 3
+    position_jitter_m: float = 0.01  # object start position varies this much per trial
+    perception_error_m: float = 0.003  # perceived centre error (visual locating)
+    lost_distance_m: float = 0.03
+    min_lift_m: float = 0.02
+    held_lift_m: float = 0.05
+    place_tolerance_m: float = 0.04
+    grasp: GraspConfig = GraspConfig()
+    sensor: SensorConfig = SensorConfig()
+
+    def __post_init__(self) -> None:
+        if self.max_tries < 1:
+            raise ValueError("PickupConfig.max_tries must be >= 1")
+
+
+@dataclass
+class TryRecord:
+    kp_initial_nm_per_rad: float
+    outcome: str  # "success" or a failure mode
+    perceived_failure: bool
+    phase_lost: str | None
+    peak_grip_force_n: float
+    lift_m: float
+
+
+@dataclass
+class PickupResult:
+    object: str
+    controller: str
+    seed: int
+    success: bool
+    failure: str | None
+    duration_s: float
+    peak_grip_force_n: float
+    retries: int
+    min_grip_force_n: float
+    tries: list[TryRecord] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["tries"] = [asdict(t) for t in self.tries]
+        return d
+
+
+def _min_jerk(s: float) -> float:
+    s = min(max(s, 0.0), 1.0)
+    return s * s * s * (10.0 + s * (-15.0 + 6.0 * s))
+
+
+class Trace:
+    """Per-tick record, four fingers per tick, kept as columns."""
+
+    COLUMNS = (
+        "t_s",
+        "try",
+        "phase",
+        "finger",
+        "pressure_v",
+        "interface_v",
+        "normal_force_n",
+        "slip_speed_m_s",
+        "change",
+        "vote",
+        "grasp_state",
+        "kp_nm_per_rad",
+        "closure",
+        "grip_force_n",
+        "object_z_m",
+    )
+    FINGERS = ("index", "middle", "ring", "thumb")
+
+    def __init__(self) -> None:
+        self.cols: dict[str, list] = {c: [] for c in self.COLUMNS}
+
+    def add(self, t, attempt, phase, p_v, i_v, contacts, cmd, grip, obj_z) -> None:
+        c = self.cols
+        for k in range(4):
+            c["t_s"].append(t)
+            c["try"].append(attempt)
+            c["phase"].append(phase.value)
+            c["finger"].append(self.FINGERS[k])
+            c["pressure_v"].append(p_v[k])
+            c["interface_v"].append(i_v[k])
+            c["normal_force_n"].append(contacts[k].normal_force_n)
+            c["slip_speed_m_s"].append(contacts[k].slip_speed_m_s)
+            c["change"].append(cmd.changes[k])
+            c["vote"].append(cmd.vote)
+            c["grasp_state"].append(cmd.state.name.lower())
+            c["kp_nm_per_rad"].append(cmd.kp_nm_per_rad)
+            c["closure"].append(cmd.closure)
+            c["grip_force_n"].append(grip)
+            c["object_z_m"].append(obj_z)
+
+    def to_frame(self):
+        import pandas as pd
+
+        return pd.DataFrame(self.cols)
+
+
+class _Video:
+    def __init__(self, path: Path, every_ticks: int, size=(480, 360)) -> None:
+        import cv2
+
+        self.path = Path(path)
+        self.every = every_ticks
+        self.size = size
+        fps = 1.0 / (0.02 * every_ticks)
+        self.writer = cv2.VideoWriter(str(path), cv2.VideoWriter_fourcc(*"mp4v"), fps, size)
+        if not self.writer.isOpened():
+            raise OSError(f"cannot write video file {path}")
+
+    def frame(self, world, tick: int, target) -> None:
+        if tick % self.every:
+            return
+        from hinst.sim.camera import render_rgb
+
+        rgb = render_rgb(world, target, self.size)
+        self.writer.write(rgb[:, :, ::-1].copy())
+
+    def close(self) -> None:
+        self.writer.release()
+
+
+class PickupEpisode:
+    """Runs one pickup of ``spec`` with ``controller``; seeded start pose and sensor noise."""
+
+    def __init__(
+        self,
+        spec: ObjectSpec,
+        controller: GripController,
+        seed: int = 0,
+        config: PickupConfig | None = None,
+        world=None,
+        trace: bool = False,
+        video: Path | None = None,
+        video_every_ticks: int = 3,
+    ) -> None:
+        from hinst.sim.world import World
+
+        self.spec = spec
+        self.controller = controller
+        self.seed = int(seed)
+        self.config = config or PickupConfig()
+        self.rng = np.random.default_rng(self.seed)
+        self._own_world = world is None
+        self.world = world or World()
+        self.trace = Trace() if trace else None
+        self._video_path = video
+        self._video_every = video_every_ticks
+
+    # -- the episode -------------------------------------------------------------------------
+    def run(self) -> PickupResult:
+        from hinst.sim.bodies import build_object
+        from hinst.sim.hand import SimHand
+
+        c = self.config
+        rng = self.rng
+        w = self.world
+        w.reset()
+        jitter = rng.uniform(-c.position_jitter_m, c.position_jitter_m, size=2)
+        yaw = float(rng.uniform(-math.pi, math.pi)) if self.spec.shape != "sphere" else 0.0
+        self.obj = build_object(w, self.spec, (float(jitter[0]), float(jitter[1])), yaw)
+        sensor_seed = int(rng.integers(2**31))
+        self.sensor = TactileSensor(c.sensor, seed=sensor_seed)
+        self.controller.reset()
+        plan = self._plan()
+        self._plan_now = plan
+        self._try_peak = 0.0
+        self.hand = SimHand(
+            w,
+            plan.palm_at_height(c.grasp.approach_height_m),
+            plan.palm_orientation_xyzw,
+            np.array(plan.q_open),
+        )
+        self.video = _Video(self._video_path, self._video_every) if self._video_path else None
+        self.t = 0.0
+        self.tick = 0
+        self.attempt = 0
+        self.peak_grip = 0.0
+        self.crushed = False
+        tries: list[TryRecord] = []
+        try:
+            self._settle()
+            while True:
+                record = self._attempt(plan)
+                tries.append(record)
+                if record.outcome == "success" or not record.perceived_failure:
+                    break
+                if record.outcome == "crushed" or self._object_off_table():
+                    break
+                if len(tries) >= c.max_tries:
+                    break
+                self.controller.retry()
+                self.attempt += 1
+                plan = self._plan()
+                self._reapproach(plan)
+        finally:
+            if self.video:
+                self.video.close()
+            if self._own_world:
+                w.close()
+        last = tries[-1]
+        return PickupResult(
+            object=self.spec.name,
+            controller=self.controller.name,
+            seed=self.seed,
+            success=last.outcome == "success",
+            failure=None if last.outcome == "success" else last.outcome,
+            duration_s=round(self.t, 3),
+            peak_grip_force_n=round(self.peak_grip, 3),
+            retries=len(tries) - 1,
+            min_grip_force_n=round(self.spec.min_grip_force_n(), 3),
+            tries=tries,
+        )
+
+    def _plan(self) -> GraspPlan:
+        c = self.config
+        pos, orn = self.world.pose(self.obj)
+        err = self.rng.normal(0.0, c.perception_error_m, size=2)
+        import pybullet as p
+
+        yaw = p.getEulerFromQuaternion(orn)[2]
+        perceived = (pos[0] + float(err[0]), pos[1] + float(err[1]), pos[2])
+        return plan_grasp(self.spec, perceived, yaw, c.grasp)
+
+    # -- ticks -------------------------------------------------------------------------------
+    def _step_tick(self, phase: Phase, mount_at=None) -> GripCommand:
+        """One 20 ms tick: sense, decide, apply; ``mount_at(substep_fraction)`` moves the hand."""
+        hand = self.hand
+        fingers = hand.read_fingers()
+        contacts = [FingerContact(f.normal_force_n, f.slip_speed_m_s) for f in fingers]
+        p_v, i_v = self.sensor.read(contacts)
+        cmd = self.controller.update(TactileReading(self.t, p_v, i_v, phase))
+        s = cmd.closure
+        qo, qc = self._plan_now.q_open, self._plan_now.q_close
+        hand.set_grip([a + s * (b - a) for a, b in zip(qo, qc, strict=True)], cmd.kp_nm_per_rad)
+        n = self._substeps
+        grip = 0.0
+        for k in range(n):
+            if mount_at is not None:
+                hand.set_mount(mount_at((k + 1) / n), hand.orientation)
+            hand.apply_servo()
+            self.world.step()
+            grip += hand.accumulate_contacts(self.obj)
+        grip /= n
+        if grip > self.peak_grip:
+            self.peak_grip = grip
+        crush = self.spec.crush_force_n
+        if crush is not None and grip > crush:
+            self.crushed = True
+        self._try_peak = max(self._try_peak, grip)
+        if self.trace is not None:
+            z = self.world.pose(self.obj)[0][2]
+            self.trace.add(self.t, self.attempt, phase, p_v, i_v, contacts, cmd, grip, z)
+        if self.video is not None:
+            self.video.frame(self.world, self.tick, self._camera_target)
+        self.t += self.config.tick_s
+        self.tick += 1
+        return cmd
+
+    @property
+    def _substeps(self) -> int:
+        return max(1, round(self.config.tick_s / self.world.config.dt_s))
+
+    def _settle(self) -> None:
+        c = self.config
+        self._camera_target = tuple(self.hand.position_m - np.array([0, 0, 0.08]))
+        for _ in range(round(c.settle_s / c.tick_s)):
+            self._step_tick(Phase.APPROACH)
+
+    def _move(self, phase: Phase, goal, duration_s: float, gated: bool = True, until=None):
+        """Move the mount to ``goal`` along a minimum-jerk path; progress waits while unstable.
+
+        Returns the last command; stops early if ``until(cmd)`` is true.
+        """
+        c = self.config
+        start = self.hand.position_m.copy()
+        goal = np.asarray(goal, float)
+        progress = 0.0
+        step = c.tick_s / duration_s
+        cmd = None
+        # budget: the nominal time plus the grasp timeout's worth of waiting
+        for _ in range(round((duration_s + c.grasp_timeout_s) / c.tick_s)):
+            moving = cmd is None or cmd.stable or not gated
+            p0 = progress
+            p1 = min(1.0, progress + step) if moving else progress
+
+            def at(f, p0=p0, p1=p1):
+                return start + (goal - start) * _min_jerk(p0 + (p1 - p0) * f)
+
+            cmd = self._step_tick(phase, at)
+            progress = p1
+            if until is not None and until(cmd):
+                return cmd
+            if progress >= 1.0:
+                return cmd
+        return cmd
+
+    def _wait(self, phase: Phase, duration_s: float, until=None) -> GripCommand:
+        cmd = None
+        for _ in range(max(1, round(duration_s / self.config.tick_s))):
+            cmd = self._step_tick(phase)
+            if until is not None and until(cmd):
+                break
+        return cmd
+
+    # -- one attempt -------------------------------------------------------------------------
+    def _object_off_table(self) -> bool:
+        return self.world.pose(self.obj)[0][2] < -0.02
+
+    def _offset(self) -> np.ndarray:
+        return np.array(self.world.pose(self.obj)[0]) - self.hand.position_m
+
+    def _reapproach(self, plan: GraspPlan) -> None:
+        c = self.config
+        self._plan_now = plan
+        up = self.hand.position_m.copy()
+        up[2] = plan.palm_at_height(c.grasp.approach_height_m)[2]
+        self._move(Phase.RETREAT, up, c.retreat_s, gated=False)
+        self._move(
+            Phase.APPROACH,
+            plan.palm_at_height(c.grasp.approach_height_m),
+            c.retreat_s,
+            gated=False,
+        )
+
+    def _attempt(self, plan: GraspPlan) -> TryRecord:
+        c = self.config
+        self._plan_now = plan
+        self._try_peak = 0.0
+        kp0 = getattr(self.controller, "kp_initial", None)
+        kp0 = getattr(self.controller.config, "kp_nm_per_rad", kp0) if kp0 is None else kp0
+        z_start = self.world.pose(self.obj)[0][2]
+        # approach: descend with the fingers open
+        self._move(Phase.APPROACH, plan.palm_position_m, c.approach_s, gated=False)
+        # grasp: close until the controller calls the grasp stable
+        cmd = self._wait(Phase.GRASP, c.grasp_timeout_s, until=lambda m: m.stable or m.failed)
+
+        max_rise = [0.0]
+
+        def record(outcome, perceived, phase_lost=None):
+            lift = max_rise[0]
+            return TryRecord(
+                kp_initial_nm_per_rad=float(kp0 or 0.0),
+                outcome=outcome,
+                perceived_failure=perceived,
+                phase_lost=phase_lost,
+                peak_grip_force_n=round(self._try_peak, 3),
+                lift_m=round(lift, 4),
+            )
+
+        if self.crushed:
+            return record("crushed", True, "grasp")
+        if not cmd.stable:
+            self._open_and_rise(plan)
+            return record("not_lifted", True, "grasp")
+        ref = self._offset()
+        lost_in: list[str | None] = [None]
+
+        def watch(m: GripCommand, phase: Phase) -> bool:
+            off = self._offset()
+            rise = self.world.pose(self.obj)[0][2] - z_start
+            max_rise[0] = max(max_rise[0], rise)
+            if lost_in[0] is None and np.linalg.norm(off - ref) > c.lost_distance_m:
+                lost_in[0] = phase.value
+            return m.failed or self.crushed
+
+        lift_goal = self.hand.position_m + np.array([0.0, 0.0, c.lift_height_m])
+        carry_goal = lift_goal + np.array([0.0, c.carry_distance_m, 0.0])
+        place_goal = carry_goal - np.array([0.0, 0.0, c.lift_height_m - 0.003])
+        stages = (
+            (Phase.LIFT, lift_goal, c.lift_s),
+            (Phase.CARRY, carry_goal, c.carry_s),
+            (Phase.HOLD, None, c.hold_s),
+            (Phase.PLACE, place_goal, c.place_s),
+        )
+        perceived = False
+        for phase, goal, dur in stages:
+            if goal is None:
+                m = self._wait(phase, dur, until=lambda m, ph=phase: watch(m, ph))
+            else:
+                m = self._move(phase, goal, dur, until=lambda m, ph=phase: watch(m, ph))
+            if phase is Phase.HOLD and lost_in[0] is None:
+                rise = self.world.pose(self.obj)[0][2] - z_start
+                if rise < c.held_lift_m:
+                    lost_in[0] = "hold"
+            if self.crushed or m.failed or lost_in[0] is not None:
+                perceived = m.failed
+                break
+        if self.crushed:
+            self._open_and_rise(plan)
+            return record("crushed", True, lost_in[0])
+        if perceived or lost_in[0] is not None:
+            self._open_and_rise(plan)
+            if max_rise[0] < c.min_lift_m:
+                outcome = "not_lifted"
+            elif lost_in[0] == "carry":
+                outcome = "dropped"
+            else:
+                outcome = "slipped"
+            return record(outcome, perceived, lost_in[0])
+        # release with the controller's own rule, judge where it was set down, then retreat
+        self._wait(Phase.RELEASE, c.release_timeout_s, until=lambda m: m.released)
+        placed = np.array(self.world.pose(self.obj)[0])
+        self._open_and_rise(plan)
+        return record(self._judge_placement(placed, place_goal + ref), False)
+
+    def _open_and_rise(self, plan: GraspPlan) -> None:
+        c = self.config
+        up = self.hand.position_m + np.array([0.0, 0.0, c.grasp.approach_height_m])
+        self._wait(Phase.RETREAT, 0.2)
+        self._move(Phase.RETREAT, up, c.retreat_s, gated=False)
+
+    def _judge_placement(self, placed: np.ndarray, expected: np.ndarray) -> str:
+        """After the retreat: still held, fallen over, set down elsewhere, or success."""
+        import pybullet as p
+
+        c = self.config
+        pos, orn = self.world.pose(self.obj)
+        if pos[2] > self.spec.extents_m[2] / 2 + 0.03:
+            return "not_released"
+        up = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        axis = 0 if (self.spec.shape == "cylinder" and self.spec.lying) else 2
+        if self.spec.shape != "sphere" and abs(up[2, axis]) < math.cos(math.radians(35)):
+            return "toppled"
+        if math.hypot(placed[0] - expected[0], placed[1] - expected[1]) > c.place_tolerance_m:
+            return "dropped"
+        return "success"
+
+
+def run_pickup(
+    spec: ObjectSpec,
+    controller: GripController,
+    seed: int = 0,
+    config: PickupConfig | None = None,
+    trace: bool = False,
+    video: Path | None = None,
+    world=None,
+) -> tuple[PickupResult, Any]:
+    """Run one pickup; returns the result and (if ``trace``) the per-tick trace as a DataFrame."""
+    ep = PickupEpisode(spec, controller, seed, config, world=world, trace=trace, video=video)
+    result = ep.run()
+    return result, (ep.trace.to_frame() if ep.trace is not None else None)

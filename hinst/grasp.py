@@ -1,0 +1,195 @@
+"""Grasp planning from the object's perceived pose and size (pure numpy; no pybullet).
+
+The acquired "how to hold it" knowledge that the paper's robot gets from visual locating (size and
+shape class): a top-down pinch across the object's narrowest horizontal extent, the three fingers
+on one side and the opposed thumb on the other, at a height that keeps the palm clear of the top
+(below the equator for round things, so they are cradled rather than squeezed upwards).
+
+The plan gives two finger postures from inverse kinematics of the hand model: ``q_open`` with
+the fingertips outside the object by ``clearance_m`` and ``q_close`` with them *inside* the
+surface by ``squeeze_depth_m``. The grip controller drives the joints towards ``q_close``; the
+object stops them, and the joint torque is then ``kp * (q_close - q)``: the same target angles for
+every object, with the grip force set by ``kp`` (paper, "Control and Retry Strategy").
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from hinst.objects import ObjectSpec
+from hinst.sim.hand_model import TIP_RADIUS_M, HandGeometry, finger_ik
+
+
+@dataclass(frozen=True)
+class GraspConfig:
+    """Geometry of the pinch (metres)."""
+
+    tip_depth_m: float = 0.08  # fingertip centres below the palm frame origin
+    clearance_m: float = 0.022  # pre-shape: fingertips this far outside the surface
+    squeeze_depth_m: float = 0.02  # close target: this far inside the surface
+    finger_spread_m: float = 0.035  # index/ring tips at +-spread along the fingers' row
+    palm_clearance_m: float = 0.03  # palm underside above the object top (knuckles dip below it)
+    min_tip_height_m: float = 0.016  # fingertip centre above the table
+    round_grasp_height: float = 0.75  # spheres / lying cylinders: contact at this x radius
+    approach_height_m: float = 0.10  # start of the descent above the grasp pose
+    hook_above_contact_m: float = 0.025  # use the hooked pre-shape if the top is this far above
+    max_open_span_m: float = 0.15  # widest fingertip-centre span the hand opens to (IK reach)
+
+
+@dataclass(frozen=True)
+class GraspPlan:
+    yaw_rad: float  # squeeze axis direction in the world (hand z)
+    palm_position_m: tuple[float, float, float]
+    palm_orientation_xyzw: tuple[float, float, float, float]
+    q_open: tuple[float, ...]
+    q_close: tuple[float, ...]
+    contact_height_m: float
+    width_m: float  # object width along the squeeze axis at the contact height
+    reach_error_m: float  # worst IK miss of the close posture (0 = every tip reachable)
+
+    def palm_at_height(self, dz_m: float) -> np.ndarray:
+        return np.array(self.palm_position_m) + np.array([0.0, 0.0, dz_m])
+
+
+# postures that seed the IK (and pull its redundant freedom): closing, fingers half flexed and the
+# thumb opposed; open, hooked fingers (proximal phalanx high, distal ones bent) that keep the
+# whole finger clear of the object's top while the hand descends
+_SEED_FINGER = np.array([0.0, 0.9, 0.6, 0.5])
+_SEED_THUMB = np.array([1.3, 0.5, 0.5, 0.5])
+_SEED_FINGER_OPEN = np.array([0.0, 0.3, 1.0, 0.9])
+_SEED_THUMB_OPEN = np.array([1.3, 0.3, 0.3, 0.5])
+
+
+def hand_orientation(yaw_rad: float) -> tuple[np.ndarray, tuple[float, float, float, float]]:
+    """Rotation (hand -> world) for palm down with the fingers' squeeze axis at ``yaw_rad``."""
+    x_h = np.array([0.0, 0.0, -1.0])  # palm normal points down
+    z_h = np.array([math.cos(yaw_rad), math.sin(yaw_rad), 0.0])  # finger direction
+    y_h = np.cross(z_h, x_h)
+    R = np.column_stack([x_h, y_h, z_h])
+    return R, matrix_to_quaternion(R)
+
+
+def matrix_to_quaternion(R: np.ndarray) -> tuple[float, float, float, float]:
+    """Rotation matrix -> (x, y, z, w) quaternion."""
+    m = R
+    tr = m[0, 0] + m[1, 1] + m[2, 2]
+    if tr > 0:
+        s = math.sqrt(tr + 1.0) * 2
+        w, x = 0.25 * s, (m[2, 1] - m[1, 2]) / s
+        y, z = (m[0, 2] - m[2, 0]) / s, (m[1, 0] - m[0, 1]) / s
+    elif m[0, 0] > m[1, 1] and m[0, 0] > m[2, 2]:
+        s = math.sqrt(1.0 + m[0, 0] - m[1, 1] - m[2, 2]) * 2
+        w, x = (m[2, 1] - m[1, 2]) / s, 0.25 * s
+        y, z = (m[0, 1] + m[1, 0]) / s, (m[0, 2] + m[2, 0]) / s
+    elif m[1, 1] > m[2, 2]:
+        s = math.sqrt(1.0 + m[1, 1] - m[0, 0] - m[2, 2]) * 2
+        w, x = (m[0, 2] - m[2, 0]) / s, (m[0, 1] + m[1, 0]) / s
+        y, z = 0.25 * s, (m[1, 2] + m[2, 1]) / s
+    else:
+        s = math.sqrt(1.0 + m[2, 2] - m[0, 0] - m[1, 1]) * 2
+        w, x = (m[1, 0] - m[0, 1]) / s, (m[0, 2] + m[2, 0]) / s
+        y, z = (m[1, 2] + m[2, 1]) / s, 0.25 * s
+    return (float(x), float(y), float(z), float(w))
+
+
+def _z_mid(tip_span_m: float) -> float:
+    # where along the hand's z the pinch is centred: wide pinches sit further out (reach study)
+    return 0.01 + 0.5 * min(max(tip_span_m - 0.12, 0.0), 0.06)
+
+
+@lru_cache(maxsize=512)
+def _posture(
+    tip_span_mm: int, depth_mm: int, spread_mm: int, opening: bool
+) -> tuple[tuple[float, ...], float]:
+    """IK for a pinch with fingertip centres ``tip_span`` apart (cached to the millimetre)."""
+    g = HandGeometry()
+    span, depth, spread = tip_span_mm / 1000, depth_mm / 1000, spread_mm / 1000
+    zm = _z_mid(span)
+    targets = (
+        (depth, spread, zm + span / 2),
+        (depth, 0.0, zm + span / 2),
+        (depth, -spread, zm + span / 2),
+        (depth, 0.0, zm - span / 2),
+    )
+    q: list[float] = []
+    worst = 0.0
+    seeds = (
+        (_SEED_FINGER_OPEN,) * 3 + (_SEED_THUMB_OPEN,)
+        if opening
+        else (_SEED_FINGER,) * 3 + (_SEED_THUMB,)
+    )
+    for finger, target, seed in zip(g.fingers, targets, seeds, strict=True):
+        qf, err = finger_ik(finger, np.array(target), seed)
+        q.extend(float(v) for v in qf)
+        worst = max(worst, err)
+    return tuple(q), worst
+
+
+def _half_width_at(spec: ObjectSpec, axis: int, z_m: float) -> float:
+    """Half-width of the resting object along world axis 0 (x) or 1 (y) at height z_m."""
+    ext = spec.extents_m
+    if spec.shape == "sphere" or (spec.shape == "cylinder" and spec.lying and axis == 1):
+        r = spec.size_m[0]
+        dz = z_m - r
+        return math.sqrt(max(r * r - dz * dz, 0.0))
+    return ext[axis] / 2
+
+
+def _max_half_width_above(spec: ObjectSpec, axis: int, z_m: float) -> float:
+    ext = spec.extents_m
+    if spec.shape == "sphere" or (spec.shape == "cylinder" and spec.lying and axis == 1):
+        r = spec.size_m[0]
+        return r if z_m <= r else _half_width_at(spec, axis, z_m)
+    return ext[axis] / 2
+
+
+def plan_grasp(
+    spec: ObjectSpec,
+    position_m: tuple[float, float, float],
+    yaw_rad: float = 0.0,
+    config: GraspConfig | None = None,
+) -> GraspPlan:
+    """Plan the pinch for ``spec`` resting at ``position_m`` (centre) with ``yaw_rad``."""
+    c = config or GraspConfig()
+    ext = spec.extents_m
+    # squeeze across the narrower horizontal extent of the object
+    axis = 0 if ext[0] <= ext[1] else 1
+    squeeze_yaw = yaw_rad + (0.0 if axis == 0 else math.pi / 2)
+    height = ext[2]
+    if spec.shape == "sphere" or (spec.shape == "cylinder" and spec.lying):
+        z_contact = c.round_grasp_height * spec.size_m[0]
+    else:
+        z_contact = max(height / 2, height + c.palm_clearance_m - (c.tip_depth_m - 0.011))
+    z_contact = max(z_contact, c.min_tip_height_m)
+    half = _half_width_at(spec, axis, min(z_contact, height))
+    half_open = _max_half_width_above(spec, axis, z_contact)
+    close_span = 2 * (half + TIP_RADIUS_M - c.squeeze_depth_m)
+    # open as wide as asked, but not past what the hand reaches (wide objects get less clearance)
+    open_span = min(2 * (half_open + TIP_RADIUS_M + c.clearance_m), c.max_open_span_m)
+    depth_mm = round(c.tip_depth_m * 1000)
+    spread_mm = round(c.finger_spread_m * 1000)
+    # hooked pre-shape when the object rises well above the contact (its top edge would meet
+    # straight fingers); plain half-flexed pre-shape for low objects (hooks would touch the table)
+    hooked = height - z_contact > c.hook_above_contact_m
+    q_open, _ = _posture(round(open_span * 1000), depth_mm, spread_mm, hooked)
+    q_close, err = _posture(max(round(close_span * 1000), 0), depth_mm, spread_mm, False)
+    R, quat = hand_orientation(squeeze_yaw)
+    # palm so that the pinch centre (hand frame (depth, 0, z_mid)) sits on the object's axis
+    z_mid = _z_mid(2 * (half + TIP_RADIUS_M))
+    centre_h = np.array([c.tip_depth_m, 0.0, z_mid])
+    target = np.array([position_m[0], position_m[1], z_contact])
+    palm = target - R @ centre_h
+    return GraspPlan(
+        yaw_rad=squeeze_yaw,
+        palm_position_m=tuple(float(v) for v in palm),
+        palm_orientation_xyzw=quat,
+        q_open=q_open,
+        q_close=q_close,
+        contact_height_m=z_contact,
+        width_m=2 * half,
+        reach_error_m=err,
+    )

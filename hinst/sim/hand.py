@@ -1,0 +1,271 @@
+"""The simulated Allegro-like hand in pybullet: a mount that moves it, and PD finger joints.
+
+The hand floats on a fixed constraint that the experiment drags through space: the stand-in for
+the paper's EC66 arm (we model no arm dynamics).
+
+Grip-force knob (paper: "the proportional coefficient was approximated as the parameter to
+control the robotic grasping force"): each flexion joint is driven towards its target angle by a
+velocity servo whose torque is bounded by ``kp * |q_target - q|`` (plus a small friction-breaking
+term). Wherever a finger is stopped by the object, the joint pushes with exactly the PD torque
+``kp * (q_target - q)``; in free motion it moves at the servo's speed. Letting pybullet's solver
+apply the bounded servo keeps the light finger links stable at 250 Hz, which an explicit PD torque
+is not (the distal link's inertia is ~4e-6 kg m^2). Posture joints (finger rotation j0, thumb
+j12/j13) are held by a stiff servo that does not depend on ``kp``. The thumb's flexion gain is
+three times the fingers' so that it balances the three fingers it opposes.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+
+from hinst.sim.hand_model import HandGeometry, urdf_text
+from hinst.sim.world import ContactPoint, World
+
+# contact-tuple fields read on the hot path (names from ContactPoint)
+_BODY_B = ContactPoint._fields.index("body_b")
+_LINK_A = ContactPoint._fields.index("link_a")
+_NORMAL_FORCE = ContactPoint._fields.index("normal_force_n")
+
+
+@dataclass(frozen=True)
+class HandConfig:
+    """Servo settings of the finger joints (torques in N m, angles in rad, speeds in rad/s)."""
+
+    max_flex_torque_nm: float = 1.2
+    posture_torque_nm: float = 2.0
+    posture_gain_nm_per_rad: float = 4.0
+    servo_speed_gain_per_s: float = 12.0
+    max_joint_speed_rad_s: float = 1.6
+    stiction_torque_nm: float = 0.002
+    thumb_gain_factor: float = 3.0
+    skin_friction: float = 1.0
+    mount_max_force_n: float = 400.0
+
+
+# which of the four joints of each finger is a posture joint (held stiffly) vs a flexion joint
+_POSTURE = (True, False, False, False, True, True, False, False)  # finger pattern, thumb pattern
+
+
+def _urdf_path(geometry: HandGeometry) -> Path:
+    text = urdf_text(geometry)
+    digest = hashlib.sha1(text.encode()).hexdigest()[:12]
+    path = Path(tempfile.gettempdir()) / f"hinst_hand_{digest}.urdf"
+    if not path.exists():
+        tmp = path.with_suffix(f".{np.random.default_rng().integers(1 << 30)}.tmp")
+        tmp.write_text(text)
+        tmp.replace(path)
+    return path
+
+
+@dataclass
+class FingerReadout:
+    """What the physics gives a fingertip sensor over one controller tick."""
+
+    normal_force_n: float = 0.0
+    slip_speed_m_s: float = 0.0
+    in_contact: bool = False
+
+
+class SimHand:
+    """The hand in a world: mount pose, joint targets, grip gain, and fingertip contacts."""
+
+    def __init__(
+        self,
+        world: World,
+        position_m: np.ndarray,
+        orientation_xyzw: tuple[float, float, float, float],
+        q_initial: np.ndarray,
+        geometry: HandGeometry | None = None,
+        config: HandConfig | None = None,
+    ) -> None:
+        self.world = world
+        self.geometry = geometry or HandGeometry()
+        self.config = config or HandConfig()
+        cid = world.client
+        self.body = p.loadURDF(
+            str(_urdf_path(self.geometry)),
+            basePosition=list(position_m),
+            baseOrientation=list(orientation_xyzw),
+            flags=p.URDF_USE_INERTIA_FROM_FILE,
+            physicsClientId=cid,
+        )
+        names = {}
+        links = {}
+        for i in range(p.getNumJoints(self.body, physicsClientId=cid)):
+            info = p.getJointInfo(self.body, i, physicsClientId=cid)
+            names[info[1].decode()] = i
+            links[info[12].decode()] = i
+        self.joints = [names[n] for n in self.geometry.joint_names]
+        # the sensor pad is the distal link: its phalanx and the fingertip sphere at its end
+        self.tip_links = [
+            links[f.joints[-1].name.replace("_j", "_link")] for f in self.geometry.fingers
+        ]
+        self.sensor_finger = {link: k for k, link in enumerate(self.tip_links)}
+        for i in [-1, *range(p.getNumJoints(self.body, physicsClientId=cid))]:
+            p.changeDynamics(
+                self.body,
+                i,
+                lateralFriction=self.config.skin_friction,
+                linearDamping=0.0,
+                angularDamping=0.0,
+                jointDamping=0.0,
+                physicsClientId=cid,
+            )
+        q0 = np.asarray(q_initial, float)
+        for j, q in zip(self.joints, q0, strict=True):
+            p.resetJointState(self.body, j, float(q), physicsClientId=cid)
+        # disable the default velocity motors; we drive the joints ourselves
+        p.setJointMotorControlArray(
+            self.body, self.joints, p.VELOCITY_CONTROL, forces=[0.0] * 16, physicsClientId=cid
+        )
+        self.mount = p.createConstraint(
+            self.body,
+            -1,
+            -1,
+            -1,
+            p.JOINT_FIXED,
+            [0, 0, 0],
+            [0, 0, 0],
+            list(position_m),
+            childFrameOrientation=list(orientation_xyzw),
+            physicsClientId=cid,
+        )
+        self.position_m = np.asarray(position_m, float)
+        self.orientation = tuple(orientation_xyzw)
+        self.set_mount(self.position_m, self.orientation)
+        self.q_target = [float(v) for v in q0]
+        self.kp = 0.0
+        pattern = _POSTURE[:4] * 3 + _POSTURE[4:]
+        self._posture = pattern
+        c = self.config
+        self._gain_scale = [1.0 if k < 12 else c.thumb_gain_factor for k in range(16)]
+        self._force_sum = [0.0] * 4
+        self._force_steps = 0
+        self._last_contacts: list = []
+
+    # -- commands ----------------------------------------------------------------------------
+    def set_mount(self, position_m: np.ndarray, orientation_xyzw: tuple[float, ...]) -> None:
+        self.position_m = np.asarray(position_m, float)
+        self.orientation = tuple(orientation_xyzw)
+        p.changeConstraint(
+            self.mount,
+            jointChildPivot=[float(v) for v in self.position_m],
+            jointChildFrameOrientation=list(self.orientation),
+            maxForce=self.config.mount_max_force_n,
+            physicsClientId=self.world.client,
+        )
+
+    def set_grip(self, q_target: np.ndarray, kp_nm_per_rad: float) -> None:
+        self.q_target = [float(v) for v in q_target]
+        self.kp = max(0.0, float(kp_nm_per_rad))
+
+    def apply_servo(self) -> None:
+        """Once per physics step: bounded servo torques towards the targets."""
+        cid = self.world.client
+        c = self.config
+        states = p.getJointStates(self.body, self.joints, physicsClientId=cid)
+        vel = [0.0] * 16
+        force = [0.0] * 16
+        for k in range(16):
+            err = self.q_target[k] - states[k][0]
+            v = c.servo_speed_gain_per_s * err
+            vel[k] = max(-c.max_joint_speed_rad_s, min(c.max_joint_speed_rad_s, v))
+            if self._posture[k]:
+                force[k] = min(c.posture_torque_nm, c.posture_gain_nm_per_rad * abs(err) + 0.05)
+            else:
+                s = self._gain_scale[k]
+                force[k] = s * min(c.max_flex_torque_nm, self.kp * abs(err) + c.stiction_torque_nm)
+        p.setJointMotorControlArray(
+            self.body,
+            self.joints,
+            p.VELOCITY_CONTROL,
+            targetVelocities=vel,
+            forces=force,
+            physicsClientId=cid,
+        )
+
+    # -- sensing -----------------------------------------------------------------------------
+    def accumulate_contacts(self, target_body: int = -1) -> float:
+        """Once per physics step: add this step's normal force on each fingertip pad.
+
+        Returns the total normal force the whole hand presses on ``target_body`` with (N).
+        """
+        contacts = p.getContactPoints(bodyA=self.body, physicsClientId=self.world.client)
+        fs = self._force_sum
+        finger_of = self.sensor_finger
+        on_target = 0.0
+        for cp in contacts:
+            if cp[_BODY_B] == target_body:
+                on_target += cp[_NORMAL_FORCE]
+            k = finger_of.get(cp[_LINK_A])
+            if k is not None:
+                fs[k] += cp[_NORMAL_FORCE]
+        self._force_steps += 1
+        self._last_contacts = contacts
+        return on_target
+
+    def read_fingers(self) -> list[FingerReadout]:
+        """Mean normal force over the steps since the last read, and the slip speed now."""
+        n = max(1, self._force_steps)
+        out = [FingerReadout(normal_force_n=f / n) for f in self._force_sum]
+        self._force_sum = [0.0] * 4
+        self._force_steps = 0
+        # strongest contact per finger, for slip speed
+        best: dict[int, ContactPoint] = {}
+        for raw in self._last_contacts:
+            cp = ContactPoint._make(raw)
+            k = self.sensor_finger.get(cp.link_a)
+            if k is None or cp.normal_force_n <= 0.0:
+                continue
+            if k not in best or cp.normal_force_n > best[k].normal_force_n:
+                best[k] = cp
+        if best:
+            cid = self.world.client
+            for k, cp in best.items():
+                out[k].in_contact = True
+                out[k].slip_speed_m_s = self._slip_speed(cp, cid)
+        return out
+
+    def _slip_speed(self, cp, cid: int) -> float:
+        link = cp.link_a
+        ls = p.getLinkState(self.body, link, computeLinkVelocity=1, physicsClientId=cid)
+        com, v_lin, v_ang = ls[0], ls[6], ls[7]
+        pa = cp.position_on_a
+        va = _point_velocity(v_lin, v_ang, com, pa)
+        if cp.body_b == self.world.table or cp.body_b < 0:
+            vb = (0.0, 0.0, 0.0)
+        else:
+            if cp.link_b >= 0:
+                lb = p.getLinkState(
+                    cp.body_b, cp.link_b, computeLinkVelocity=1, physicsClientId=cid
+                )
+                comb, vbl, vba = lb[0], lb[6], lb[7]
+            else:
+                comb, _ = p.getBasePositionAndOrientation(cp.body_b, physicsClientId=cid)
+                vbl, vba = p.getBaseVelocity(cp.body_b, physicsClientId=cid)
+            vb = _point_velocity(vbl, vba, comb, cp.position_on_b)
+        rel = [va[i] - vb[i] for i in range(3)]
+        nrm = cp.normal_on_b
+        dn = rel[0] * nrm[0] + rel[1] * nrm[1] + rel[2] * nrm[2]
+        tang = [rel[i] - dn * nrm[i] for i in range(3)]
+        return math.sqrt(tang[0] ** 2 + tang[1] ** 2 + tang[2] ** 2)
+
+    def joint_angles(self) -> np.ndarray:
+        states = p.getJointStates(self.body, self.joints, physicsClientId=self.world.client)
+        return np.array([s[0] for s in states])
+
+
+def _point_velocity(v, w, com, point) -> tuple[float, float, float]:
+    r = (point[0] - com[0], point[1] - com[1], point[2] - com[2])
+    return (
+        v[0] + w[1] * r[2] - w[2] * r[1],
+        v[1] + w[2] * r[0] - w[0] * r[2],
+        v[2] + w[0] * r[1] - w[1] * r[0],
+    )

@@ -1,0 +1,145 @@
+"""The pybullet world: one DIRECT client, engine parameters, the table, stepping.
+
+Every engine parameter is set again after every reset (``resetSimulation`` keeps some and drops
+others). Contact tuples are read into :class:`ContactPoint` so fields have names, not indices.
+
+Gravity acts on the manipulated bodies only (:meth:`World.add_weight`): the hand's links are
+gravity-compensated, as the Allegro's own PD controller does, so a small grip gain does not let
+the fingers sag. We realise the compensation by leaving the engine's gravity at zero and applying
+each registered body's weight at its centre of mass every step (one call per body).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import pybullet as p
+
+
+class SimulationError(RuntimeError):
+    """pybullet refused something; the message says what we asked for."""
+
+
+@dataclass(frozen=True)
+class PhysicsConfig:
+    """Engine settings. ``dt_s`` divides the 50 Hz controller tick into whole physics steps."""
+
+    dt_s: float = 1.0 / 200.0
+    solver_iterations: int = 50
+    gravity_m_s2: float = 9.81
+    deterministic_overlapping_pairs: int = 1
+    table_half_extents_m: tuple[float, float, float] = (0.45, 0.45, 0.02)
+    table_friction: float = 0.5
+    erp: float = 0.2
+    contact_erp: float = 0.2
+
+
+class ContactPoint(NamedTuple):
+    """pybullet's contact tuple, field by field (``getContactPoints`` documentation order)."""
+
+    contact_flag: int
+    body_a: int
+    body_b: int
+    link_a: int
+    link_b: int
+    position_on_a: tuple[float, float, float]
+    position_on_b: tuple[float, float, float]
+    normal_on_b: tuple[float, float, float]
+    distance_m: float
+    normal_force_n: float
+    lateral_friction_1_n: float
+    lateral_friction_dir_1: tuple[float, float, float]
+    lateral_friction_2_n: float
+    lateral_friction_dir_2: tuple[float, float, float]
+
+
+class World:
+    """A pybullet DIRECT client with a table whose top is at z = 0."""
+
+    def __init__(self, config: PhysicsConfig | None = None) -> None:
+        self.config = config or PhysicsConfig()
+        self.client = p.connect(p.DIRECT)
+        if self.client < 0:
+            raise SimulationError("could not start a pybullet DIRECT client")
+        self.table = -1
+        self._weights: list[tuple[int, list[float]]] = []
+        self.reset()
+
+    # -- lifecycle ---------------------------------------------------------------------------
+    def reset(self) -> None:
+        """Empty the world, set every engine parameter again, rebuild the table."""
+        c = self.config
+        p.resetSimulation(physicsClientId=self.client)
+        self._weights = []
+        p.setGravity(0, 0, 0, physicsClientId=self.client)
+        p.setPhysicsEngineParameter(
+            fixedTimeStep=c.dt_s,
+            numSubSteps=0,
+            numSolverIterations=c.solver_iterations,
+            deterministicOverlappingPairs=c.deterministic_overlapping_pairs,
+            erp=c.erp,
+            contactERP=c.contact_erp,
+            enableConeFriction=1,
+            physicsClientId=self.client,
+        )
+        hx, hy, hz = c.table_half_extents_m
+        shape = p.createCollisionShape(
+            p.GEOM_BOX, halfExtents=[hx, hy, hz], physicsClientId=self.client
+        )
+        visual = p.createVisualShape(
+            p.GEOM_BOX,
+            halfExtents=[hx, hy, hz],
+            rgbaColor=[0.78, 0.72, 0.62, 1],
+            physicsClientId=self.client,
+        )
+        self.table = p.createMultiBody(
+            0, shape, visual, basePosition=[0, 0, -hz], physicsClientId=self.client
+        )
+        p.changeDynamics(
+            self.table, -1, lateralFriction=c.table_friction, physicsClientId=self.client
+        )
+
+    def close(self) -> None:
+        if self.client >= 0:
+            try:
+                p.disconnect(physicsClientId=self.client)
+            except p.error:
+                pass
+            self.client = -1
+
+    def __enter__(self) -> World:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # -- stepping and queries ----------------------------------------------------------------
+    def add_weight(self, body: int) -> None:
+        """Let gravity act on ``body`` (its weight at its centre of mass, every step)."""
+        mass = p.getDynamicsInfo(body, -1, physicsClientId=self.client)[0]
+        self._weights.append((body, [0.0, 0.0, -mass * self.config.gravity_m_s2]))
+
+    def step(self) -> None:
+        cid = self.client
+        for body, weight in self._weights:
+            com = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0]
+            p.applyExternalForce(body, -1, weight, com, p.WORLD_FRAME, physicsClientId=cid)
+        p.stepSimulation(physicsClientId=cid)
+
+    def contacts(self, body_a: int, body_b: int = -1, link_a: int = -2) -> list[ContactPoint]:
+        kwargs = {"bodyA": body_a, "physicsClientId": self.client}
+        if body_b >= 0:
+            kwargs["bodyB"] = body_b
+        if link_a != -2:
+            kwargs["linkIndexA"] = link_a
+        return [ContactPoint._make(cp) for cp in p.getContactPoints(**kwargs)]
+
+    def pose(self, body: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        return p.getBasePositionAndOrientation(body, physicsClientId=self.client)
+
+    def velocity(self, body: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
+        return p.getBaseVelocity(body, physicsClientId=self.client)
+
+    def remove(self, body: int) -> None:
+        p.removeBody(body, physicsClientId=self.client)
