@@ -22,8 +22,10 @@
 #   paper/cardboard/wood 0.5-0.6, rubber/felt/fabric/sponge 0.8-1.2.
 # - stiffness_n_per_m: a lumped contact stiffness (normal force per metre of indentation at a
 #   fingertip). Omitted = rigid (metal, hard plastic, wood, glazed ceramic).
-# - crush_force_n: the total squeeze (sum of the fingertip normal forces) at which the object
-#   breaks, bursts, bruises or deforms permanently. Omitted = does not break. Every object in
+# - crush_force_n: the squeeze at which the object breaks, bursts, bruises or deforms
+#   permanently: the force pressing its two sides together, as a two-plate compression or a
+#   lateral pinch test measures it. In the simulator's opposed grasp (fingers against thumb) this
+#   is half the sum of all fingertip normal forces. Omitted = does not break. Every object in
 #   the 'fragile' category has one.
 # - categories: from the paper's lists (an object may be in several). 'unseen' = one of the 53
 #   test objects, 'calibration' = the two paper cups of the one-object learning. The paper puts

@@ -16,6 +16,8 @@ Rules (paper):
 * The grip starts from a small initial ``kp``; it is only raised when the touch says so, which
   keeps it as small as possible. The arm moves only while the grasp is stable ("moving with
   tactile feedback").
+* Placing: the arm lowers the object; the first negative contact change means the surface has
+  taken the load (the object is pushed up in the fingers): touchdown, stop lowering.
 * Release: open gradually until every finger's pressure is back to baseline, then open fully.
 * Retry after a failure with the initial ``kp`` and the step raised by 20 % (:meth:`retry`).
 """
@@ -70,6 +72,7 @@ class GripCommand:
     stable: bool  # the arm may move
     failed: bool = False  # the controller perceives the task has failed (object lost)
     released: bool = False  # release finished: no finger touches any more
+    touchdown: bool = False  # while placing: the touch says the object has met the surface
     vote: int = 0
     changes: tuple[int, ...] = (0, 0, 0, 0)
 
@@ -79,7 +82,7 @@ class HinstConfig:
     """Hinst's two grip parameters and its timing (gains in N m/rad, times in s)."""
 
     kp_initial_nm_per_rad: float = 0.05
-    kp_step_nm_per_rad: float = 0.01
+    kp_step_nm_per_rad: float = 0.005
     kp_max_nm_per_rad: float = 3.0
     stable_time_s: float = 0.1
     tick_s: float = 0.02
@@ -122,6 +125,7 @@ class HinstController:
         self.baseline: list[float] | None = None
         self._touched = False
         self._released = False
+        self._touchdown = False
 
     def retry(self) -> None:
         """After a failure: raise the initial gain and the step by 20 %, then start again."""
@@ -168,6 +172,9 @@ class HinstController:
             return self._command(v, changes)
 
         self.closure = min(1.0, self.closure + c.closing_rate_per_s * c.tick_s)
+        if phase is Phase.PLACE and contact and v < 0:
+            self._touchdown = True
+            return self._command(v, changes)
         if contact:
             self._touched = True
         if not contact and self._touched:
@@ -202,6 +209,7 @@ class HinstController:
             stable=self.state is GraspState.STABLE,
             failed=failed,
             released=self._released,
+            touchdown=self._touchdown,
             vote=v,
             changes=tuple(changes),
         )

@@ -98,8 +98,9 @@ class ObjectSpec:
 
     ``size_m``: box (x, y, z) full extents; cylinder (radius, height); sphere (radius,).
     ``friction`` is the Coulomb coefficient against the fingertip skin; ``stiffness_n_per_m`` a
-    contact stiffness (None = rigid); ``crush_force_n`` the total squeeze (sum of the fingertip
-    normal forces) that breaks it (None = unbreakable). ``lying`` (cylinders only) lays the axis
+    contact stiffness (None = rigid); ``crush_force_n`` the squeeze that breaks it: the force
+    pressing its two sides together, i.e. half the summed fingertip normal forces of an opposed
+    grasp (None = unbreakable). ``lying`` (cylinders only) lays the axis
     along world x instead of upright.
     """
 

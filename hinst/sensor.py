@@ -48,7 +48,7 @@ class SensorConfig:
     slip_time_constant_s: float = 0.030
     spike_gain: float = 0.25  # spike size relative to the step still to come, in the rising phase
     spike_probability: float = 0.35  # chance of a spike on each sample of the rising phase
-    noise_pressure_v: float = 0.0005
+    noise_pressure_v: float = 0.0003  # 0.01 N (1 mV on the initial slope) = 3 sigma
     noise_interface_v: float = 0.0008
     sample_period_s: float = 0.020
     # faults (robustness studies; defaults = healthy sensor)

@@ -8,8 +8,9 @@ baseline always reports stable once it has closed.
 
 Outcome (decided from the simulation, never from the controller's belief):
 
-* ``crushed``: the hand's squeeze on the object (sum of normal forces, mean over a 20 ms tick)
-  exceeded the object's ``crush_force_n``, at any time.
+* ``crushed``: the squeeze on the object exceeded its ``crush_force_n`` at any time. The grip
+  force ``F`` is the sum of the hand's normal forces on the object (mean over a 20 ms tick); in
+  the opposed grasp (fingers against thumb) the squeeze pressing the two sides together is F / 2.
 * ``not_lifted``: the grasp never became stable, or the object never rose 2 cm.
 * ``slipped``: it rose but slid out (or ended the hold less than 5 cm up) while lifting, holding
   or lowering.
@@ -17,10 +18,11 @@ Outcome (decided from the simulation, never from the controller's belief):
 * ``toppled`` / ``not_released``: set down but fell over, or still in the hand after retreat.
 * success: none of these, and it rests on the table within 4 cm of the set-down point.
 
-"Lost" means the object's centre moved more than 3 cm from where the hand carries it (its offset
-to the palm when the grasp was made). Hinst retries after a failure it perceives itself
-(unexpected no contact, or no stable grasp in time), up to ``max_tries`` attempts; a crushed
-object or one off the table ends the episode.
+"Lost" means the hand no longer touches the object for 60 ms (three ticks), or its centre moved
+more than 6 cm from where the hand carries it (its offset to the palm when the grasp was made);
+an object that slides a little and is caught again is still held. Hinst retries after a failure
+it perceives itself (unexpected no contact, or no stable grasp in time), up to ``max_tries``
+attempts; a crushed object or one off the table ends the episode.
 """
 
 from __future__ import annotations
@@ -67,7 +69,8 @@ class PickupConfig:
     max_tries: int = 3
     position_jitter_m: float = 0.01  # object start position varies this much per trial
     perception_error_m: float = 0.003  # perceived centre error (visual locating)
-    lost_distance_m: float = 0.03
+    lost_distance_m: float = 0.06
+    lost_ticks: int = 3
     min_lift_m: float = 0.02
     held_lift_m: float = 0.05
     place_tolerance_m: float = 0.04
@@ -309,10 +312,11 @@ class PickupEpisode:
             self.world.step()
             grip += hand.accumulate_contacts(self.obj)
         grip /= n
+        self._last_grip = grip
         if grip > self.peak_grip:
             self.peak_grip = grip
         crush = self.spec.crush_force_n
-        if crush is not None and grip > crush:
+        if crush is not None and grip / 2.0 > crush:
             self.crushed = True
         self._try_peak = max(self._try_peak, grip)
         if self.trace is not None:
@@ -330,7 +334,8 @@ class PickupEpisode:
 
     def _settle(self) -> None:
         c = self.config
-        self._camera_target = tuple(self.hand.position_m - np.array([0, 0, 0.08]))
+        obj = self.world.pose(self.obj)[0]
+        self._camera_target = (obj[0], obj[1] + c.carry_distance_m / 2, 0.06)
         for _ in range(round(c.settle_s / c.tick_s)):
             self._step_tick(Phase.APPROACH)
 
@@ -423,13 +428,17 @@ class PickupEpisode:
         ref = self._offset()
         lost_in: list[str | None] = [None]
 
+        untouched = [0]
+
         def watch(m: GripCommand, phase: Phase) -> bool:
             off = self._offset()
             rise = self.world.pose(self.obj)[0][2] - z_start
             max_rise[0] = max(max_rise[0], rise)
-            if lost_in[0] is None and np.linalg.norm(off - ref) > c.lost_distance_m:
+            untouched[0] = untouched[0] + 1 if self._last_grip <= 0.0 else 0
+            far = np.linalg.norm(off - ref) > c.lost_distance_m
+            if lost_in[0] is None and (far or untouched[0] >= c.lost_ticks):
                 lost_in[0] = phase.value
-            return m.failed or self.crushed
+            return m.failed or self.crushed or lost_in[0] is not None
 
         lift_goal = self.hand.position_m + np.array([0.0, 0.0, c.lift_height_m])
         carry_goal = lift_goal + np.array([0.0, c.carry_distance_m, 0.0])
@@ -444,6 +453,15 @@ class PickupEpisode:
         for phase, goal, dur in stages:
             if goal is None:
                 m = self._wait(phase, dur, until=lambda m, ph=phase: watch(m, ph))
+            elif phase is Phase.PLACE:
+                # lower until the touch reports touchdown (or the planned height is reached)
+                m = self._move(
+                    phase,
+                    goal,
+                    dur,
+                    gated=False,
+                    until=lambda m, ph=phase: watch(m, ph) or m.touchdown,
+                )
             else:
                 m = self._move(phase, goal, dur, until=lambda m, ph=phase: watch(m, ph))
             if phase is Phase.HOLD and lost_in[0] is None:

@@ -9,7 +9,7 @@ import numpy as np
 import pybullet as p
 
 
-def render_rgb(world, target_m, size=(480, 360), distance_m=0.55, yaw_deg=35.0, pitch_deg=-22.0):
+def render_rgb(world, target_m, size=(480, 360), distance_m=0.6, yaw_deg=60.0, pitch_deg=-25.0):
     """An RGB image (H, W, 3) uint8 of the scene looking at ``target_m``."""
     w, h = size
     view = p.computeViewMatrixFromYawPitchRoll(

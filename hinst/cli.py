@@ -1,0 +1,244 @@
+"""The ``hinst`` command. ``hinst --help`` lists the subcommands; each has its own ``--help``.
+
+Bad input (an unknown object, a malformed object file, a missing thresholds file, ...) ends with
+a one-line message naming the problem and exit status 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+EXIT_BAD_INPUT = 2
+
+DESCRIPTION = """\
+hinst: a simulated reproduction of the Hinst interactive-instinct robot (tactile grasping with a
+four-finger hand in pybullet).
+
+main job:   hinst reproduce            run every notebook, write every figure to figures/
+one pickup: hinst pickup --object egg --controller fixed --json
+"""
+
+
+class BadInput(Exception):
+    """A user error: printed as one line, exit status 2."""
+
+
+def _controller(name: str, kp: float | None, thresholds: Path | None):
+    from hinst.controllers import FixedForceConfig, FixedForceController
+
+    if name == "fixed":
+        return FixedForceController(FixedForceConfig(kp) if kp is not None else None)
+    if name == "hinst":
+        from hinst.calibration import ThresholdFileError, load_thresholds
+        from hinst.instinct import HinstConfig, HinstController
+
+        try:
+            thr = load_thresholds(thresholds)
+        except ThresholdFileError as e:
+            raise BadInput(str(e)) from e
+        cfg = HinstConfig(kp_initial_nm_per_rad=kp) if kp is not None else None
+        return HinstController(thr, cfg)
+    raise BadInput(f"unknown controller '{name}'; choose one of: {', '.join(CONTROLLERS)}")
+
+
+CONTROLLERS = ("hinst", "fixed")
+
+
+def _object(name_or_path: str):
+    from hinst.objects import ObjectSpecError, UnknownObjectError, resolve_object
+
+    try:
+        return resolve_object(name_or_path)
+    except (UnknownObjectError, ObjectSpecError) as e:
+        raise BadInput(str(e)) from e
+
+
+# -- subcommands -----------------------------------------------------------------------------
+def cmd_objects(args) -> int:
+    from hinst.objects import load_catalog
+
+    cat = load_catalog(args.catalog)
+    specs = [s for s in cat.values() if not args.category or args.category in s.categories]
+    if args.json:
+        print(json.dumps([s.to_dict() for s in specs], indent=1))
+        return 0
+    print(
+        f"{'name':24s} {'shape':8s} {'extents (cm)':18s} {'mass g':>7s} {'mu':>5s} "
+        f"{'k N/m':>7s} {'crush N':>7s}  categories"
+    )
+    for s in specs:
+        ext = "x".join(f"{100 * e:.1f}" for e in s.extents_m)
+        k = f"{s.stiffness_n_per_m:.0f}" if s.stiffness_n_per_m else "rigid"
+        cr = f"{s.crush_force_n:.0f}" if s.crush_force_n else "-"
+        print(
+            f"{s.name:24s} {s.shape:8s} {ext:18s} {1000 * s.mass_kg:7.0f} {s.friction:5.2f} "
+            f"{k:>7s} {cr:>7s}  {', '.join(s.categories)}"
+        )
+    print(f"\n{len(specs)} objects ({args.catalog or 'data/objects.yaml'})")
+    return 0
+
+
+def cmd_pickup(args) -> int:
+    from hinst.experiments.pickup import run_pickup
+
+    spec = _object(args.object)
+    controller = _controller(args.controller, args.kp, args.thresholds)
+    for out in (args.trace, args.video):
+        if out is not None and not Path(out).parent.exists():
+            raise BadInput(f"cannot write {out}: folder {Path(out).parent} does not exist")
+    result, trace = run_pickup(
+        spec, controller, seed=args.seed, trace=args.trace is not None, video=args.video
+    )
+    if args.trace is not None:
+        trace.to_csv(args.trace, index=False, float_format="%.6g")
+    d = result.to_dict()
+    if args.json:
+        print(json.dumps(d))
+    else:
+        verdict = "success" if result.success else f"FAILED ({result.failure})"
+        print(
+            f"{spec.name} with {controller.name}: {verdict} in {result.duration_s:.2f} s "
+            f"(simulated), peak grip {result.peak_grip_force_n:.2f} N "
+            f"(least that holds it: {result.min_grip_force_n:.2f} N), retries {result.retries}"
+        )
+        for t in args.trace, args.video:
+            if t:
+                print(f"wrote {t}")
+    return 0
+
+
+def cmd_reproduce(args) -> int:
+    from hinst.reproduce import main
+
+    try:
+        return main(args.quick, args.only, args.figures, args.seed)
+    except ValueError as e:
+        raise BadInput(str(e)) from e
+
+
+def cmd_track(args) -> int:
+    from hinst.teaching.tracking import TrackingError, track_to_csv
+
+    try:
+        s = track_to_csv(args.input, args.out, focal_px=args.focal_px)
+    except TrackingError as e:
+        raise BadInput(str(e)) from e
+    print(
+        f"{s.source}: {s.frames} frame(s), a hand in {s.frames_with_hand} "
+        f"({s.frames_without_hand} without); {s.rows} rows written to {s.out}"
+    )
+    return 0
+
+
+# -- parser ----------------------------------------------------------------------------------
+def build_parser() -> argparse.ArgumentParser:
+    fmt = argparse.RawDescriptionHelpFormatter
+    ap = argparse.ArgumentParser(prog="hinst", description=DESCRIPTION, formatter_class=fmt)
+    sub = ap.add_subparsers(dest="command", metavar="COMMAND")
+
+    p = sub.add_parser(
+        "reproduce",
+        help="run every numbered notebook (papermill) and write the figures",
+        description="Run notebooks/NN_*.ipynb with papermill; executed copies go to "
+        "results/notebooks/, figures to figures/ (or --figures). Exit 1 if a notebook fails "
+        "or writes no figure.",
+        formatter_class=fmt,
+    )
+    p.add_argument("--quick", action="store_true", help="short runs (what CI does): quick=True")
+    p.add_argument("--only", nargs="+", metavar="NN", help="only these notebooks, e.g. 01 03")
+    p.add_argument("--figures", type=Path, metavar="DIR", help="write figures here instead")
+    p.add_argument("--seed", type=int, default=0, help="base seed passed to every notebook")
+    p.set_defaults(func=cmd_reproduce)
+
+    p = sub.add_parser(
+        "pickup",
+        help="simulate one pickup of one object and report the outcome",
+        description="Approach, grasp, lift 10 cm, carry 25 cm sideways, hold, set down, "
+        "release. Success and failure mode are judged from the simulation (see README).",
+        formatter_class=fmt,
+    )
+    p.add_argument(
+        "--object",
+        required=True,
+        metavar="NAME_OR_YAML",
+        help="a catalog name (hinst objects) or a YAML object file",
+    )
+    p.add_argument(
+        "--controller",
+        default="hinst",
+        choices=CONTROLLERS,
+        help="grip controller: hinst (tactile instinct) or fixed (pre-defined force)",
+    )
+    p.add_argument("--seed", type=int, default=0, help="seeds start pose and sensor noise")
+    p.add_argument(
+        "--kp",
+        type=float,
+        metavar="NM_PER_RAD",
+        help="fixed: the grip gain; hinst: the initial gain (default from config)",
+    )
+    p.add_argument(
+        "--thresholds",
+        type=Path,
+        metavar="FILE",
+        help="hinst: thresholds file (default data/thresholds.json)",
+    )
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument(
+        "--trace",
+        type=Path,
+        metavar="FILE.csv",
+        help="write the per-tick trace (one row per finger per 20 ms tick)",
+    )
+    p.add_argument(
+        "--video",
+        type=Path,
+        metavar="FILE.mp4",
+        help="render the episode from a fixed camera (every 3rd tick)",
+    )
+    p.set_defaults(func=cmd_pickup)
+
+    p = sub.add_parser(
+        "objects",
+        help="list the object catalog",
+        description="List the catalog's objects with their properties.",
+    )
+    p.add_argument("--category", help="only objects in this category (e.g. fragile)")
+    p.add_argument("--catalog", type=Path, metavar="FILE", help="another catalog file")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=cmd_objects)
+
+    p = sub.add_parser(
+        "track",
+        help="hand tracking: 21 landmarks, EPnP pose and posture class per frame",
+        description="MediaPipe Hands on a video or an image; per detected hand per frame one "
+        "CSV row: landmarks in pixels and in the hand frame, the hand pose in the camera frame "
+        "(EPnP), and the smoothed posture class (relaxed / picking / forceful).",
+    )
+    p.add_argument("input", type=Path, metavar="VIDEO_OR_IMAGE")
+    p.add_argument("--out", type=Path, required=True, metavar="FILE.csv")
+    p.add_argument("--focal-px", type=float, help="camera focal length (default max(w, h))")
+    p.set_defaults(func=cmd_track)
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = build_parser()
+    args = ap.parse_args(argv)
+    if not getattr(args, "func", None):
+        ap.print_help()
+        return EXIT_BAD_INPUT
+    try:
+        return args.func(args)
+    except BadInput as e:
+        print(f"hinst {args.command}: {e}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

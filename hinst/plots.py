@@ -1,0 +1,127 @@
+"""One function per paper figure: each takes tidy data (DataFrames from the experiments) and
+returns a matplotlib Figure. Notebooks call these and save the figures; no plotting logic lives in
+a notebook."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+FINGER_COLORS = {"index": "#1f77b4", "middle": "#ff7f0e", "ring": "#2ca02c", "thumb": "#d62728"}
+
+
+def save(fig, path: str | Path) -> Path:
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=130, bbox_inches="tight")
+    return path
+
+
+def _finger(trace: pd.DataFrame, finger: str) -> pd.DataFrame:
+    return trace[trace.finger == finger].reset_index(drop=True)
+
+
+def event_windows(
+    cup: pd.DataFrame, water_cup: pd.DataFrame, finger: str = "thumb"
+) -> dict[str, tuple[pd.DataFrame, float]]:
+    """Find the four typical events of Fig. 3B in two pickup traces.
+
+    contact: the first rise of ``finger``'s pressure in the grasp of ``cup``; disengage: the
+    start of its release; maintain: the middle of its hold; slip: the fastest slip of the
+    water-filled cup while it is lifted. Returns name -> (the finger's trace, event time).
+    """
+    a = _finger(cup, finger)
+    base = a.pressure_v.iloc[:5].mean()
+    grasp = a[(a.phase == "grasp") & (a.pressure_v > base + 0.005)]
+    t_contact = float(grasp.t_s.iloc[0]) if len(grasp) else float(a.t_s.iloc[0])
+    rel = a[a.phase == "release"]
+    t_release = float(rel.t_s.iloc[0]) if len(rel) else float(a.t_s.iloc[-1])
+    hold = a[a.phase == "hold"]
+    t_hold = float(hold.t_s.iloc[len(hold) // 2]) if len(hold) else t_contact + 2.0
+    w = _finger(water_cup, finger)
+    lift = water_cup[water_cup.phase == "lift"]
+    t_slip = float(lift.loc[lift.slip_speed_m_s.idxmax(), "t_s"]) if len(lift) else 0.0
+    return {
+        "contact": (a, t_contact),
+        "disengage": (a, t_release),
+        "slip": (w, t_slip),
+        "maintain": (a, t_hold),
+    }
+
+
+def fig3b_typical_signals(cup: pd.DataFrame, water_cup: pd.DataFrame, finger: str = "thumb"):
+    """Fig. 3B: the interface and pressure signals at contact, disengage, slip and maintain."""
+    windows = event_windows(cup, water_cup, finger)
+    fig, axes = plt.subplots(1, 4, figsize=(13, 3.4), sharey=False)
+    titles = {
+        "contact": "(i) contact",
+        "disengage": "(ii) disengage",
+        "slip": "(iii) slip (cup 1/3 water, lifting)",
+        "maintain": "(iv) maintain",
+    }
+    for ax, (name, (tr, t0)) in zip(axes, windows.items(), strict=True):
+        lo, hi = (t0 - 0.4, t0 + 0.8) if name != "maintain" else (t0 - 0.6, t0 + 0.6)
+        seg = tr[(tr.t_s >= lo) & (tr.t_s <= hi)]
+        t = seg.t_s - t0
+        ax.plot(t, seg.interface_v, color="#8e44ad", label="interface")
+        ax.plot(t, seg.pressure_v, color="#16a085", label="pressure")
+        ax.set_title(titles[name], fontsize=10)
+        ax.set_xlabel("time from event (s)")
+        ax.axvline(0, color="grey", lw=0.6, ls=":")
+        ax2 = ax.twinx()
+        ax2.fill_between(t, seg.normal_force_n, color="grey", alpha=0.15, step="mid")
+        ax2.set_ylim(0, max(1.0, 3 * float(tr.normal_force_n.max())))
+        ax2.set_yticks([])
+    axes[0].set_ylabel(f"{finger} sensor (V)")
+    axes[0].legend(loc="upper left", fontsize=8, frameon=False)
+    fig.suptitle(
+        "Typical tactile signals from simulated pickups (grey: fingertip normal force)", fontsize=11
+    )
+    fig.tight_layout()
+    return fig
+
+
+def pickup_overview(trace: pd.DataFrame, title: str = ""):
+    """All fingers' channels, forces, slip, grasp state and Kp over one pickup, phases marked."""
+    fig, ax = plt.subplots(5, 1, figsize=(10, 10), sharex=True)
+    for f, g in trace.groupby("finger", sort=False):
+        col = FINGER_COLORS.get(f)
+        ax[0].plot(g.t_s, g.normal_force_n, color=col, label=f)
+        ax[1].plot(g.t_s, g.pressure_v, color=col)
+        ax[2].plot(g.t_s, g.interface_v, color=col)
+        ax[3].plot(g.t_s, 1000 * g.slip_speed_m_s, color=col)
+    one = trace[trace.finger == trace.finger.iloc[0]]
+    ax[0].plot(one.t_s, one.grip_force_n, "k", lw=1.2, label="grip (sum on object)")
+    ax[4].plot(one.t_s, one.kp_nm_per_rad, color="k", label="Kp (N m/rad)")
+    state = one.grasp_state.map({"no_contact": 0, "unstable": 1, "stable": 2})
+    ax4b = ax[4].twinx()
+    ax4b.step(one.t_s, state, color="#c0392b", where="post", label="grasp state")
+    ax4b.set_yticks([0, 1, 2], ["none", "unstable", "stable"])
+    for a, label in zip(
+        ax, ["normal force (N)", "pressure (V)", "interface (V)", "slip (mm/s)", "Kp"], strict=True
+    ):
+        a.set_ylabel(label)
+    _mark_phases(ax, one)
+    ax[0].legend(fontsize=8, ncol=5, loc="upper left", frameon=False)
+    ax[-1].set_xlabel("time (s)")
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def _mark_phases(axes, one: pd.DataFrame) -> None:
+    ph = one.phase.to_numpy()
+    t = one.t_s.to_numpy()
+    change = np.flatnonzero(ph[1:] != ph[:-1]) + 1
+    for k in change:
+        for a in axes:
+            a.axvline(t[k], color="grey", lw=0.5, alpha=0.6)
+        axes[0].annotate(
+            ph[k], (t[k], 1.0), xycoords=("data", "axes fraction"), fontsize=7, va="bottom"
+        )

@@ -1,0 +1,89 @@
+"""The command line: outputs, help, and bad input answered with status 2 and no traceback."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from hinst.cli import main
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "hinst.cli", *args], capture_output=True, text=True, timeout=300
+    )
+
+
+def test_help_explains_every_subcommand():
+    r = run_cli("--help")
+    assert r.returncode == 0 and "reproduce" in r.stdout and "pickup" in r.stdout
+    for sub in ("reproduce", "pickup", "objects", "track"):
+        out = run_cli(sub, "--help")
+        assert out.returncode == 0 and "usage: hinst" in out.stdout
+
+
+def test_objects_lists_the_catalog(capsys):
+    assert main(["objects"]) == 0
+    out = capsys.readouterr().out
+    assert "paper_cup_water" in out and "55 objects" in out
+
+
+def test_unknown_object_suggests_close_names(capsys):
+    assert main(["pickup", "--object", "tenis_ball", "--controller", "fixed"]) == 2
+    err = capsys.readouterr().err
+    assert "tennis_ball" in err and "Traceback" not in err
+
+
+def test_malformed_yaml_object_names_file_and_field(tmp_path, capsys):
+    bad = tmp_path / "cube.yaml"
+    bad.write_text("name: cube\nshape: cube\nsize_m: [0.05]\nmass_kg: 0.1\nfriction: 0.5\n")
+    assert main(["pickup", "--object", str(bad), "--controller", "fixed"]) == 2
+    err = capsys.readouterr().err
+    assert "cube.yaml" in err and "shape" in err and "box, cylinder, sphere" in err
+
+
+@pytest.mark.sim
+def test_pickup_json_and_trace(tmp_path):
+    trace = tmp_path / "t.csv"
+    r = run_cli(
+        "pickup",
+        "--object",
+        "tennis_ball",
+        "--controller",
+        "fixed",
+        "--seed",
+        "2",
+        "--json",
+        "--trace",
+        str(trace),
+    )
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)  # stdout holds exactly one JSON object
+    for key in ("success", "failure", "duration_s", "peak_grip_force_n", "retries"):
+        assert key in d
+    header = trace.read_text().splitlines()[0].split(",")
+    for col in (
+        "t_s",
+        "finger",
+        "pressure_v",
+        "interface_v",
+        "normal_force_n",
+        "slip_speed_m_s",
+        "grasp_state",
+        "kp_nm_per_rad",
+    ):
+        assert col in header
+
+
+@pytest.mark.sim
+def test_pickup_video(tmp_path):
+    import cv2
+
+    video = tmp_path / "v.mp4"
+    assert main(["pickup", "--object", "egg", "--controller", "fixed", "--video", str(video)]) == 0
+    cap = cv2.VideoCapture(str(video))
+    ok, frame = cap.read()
+    assert ok and frame.shape[2] == 3
