@@ -82,8 +82,9 @@ class HinstConfig:
     """Hinst's two grip parameters and its timing (gains in N m/rad, times in s)."""
 
     kp_initial_nm_per_rad: float = 0.05
-    kp_step_nm_per_rad: float = 0.005
+    kp_step_nm_per_rad: float = 0.01
     kp_max_nm_per_rad: float = 3.0
+    slip_jump_steps: int = 5  # "increase the grip at once": this many steps on stable -> unstable
     stable_time_s: float = 0.1
     tick_s: float = 0.02
     retry_gain: float = 1.2
@@ -186,7 +187,7 @@ class HinstController:
         if self.state is GraspState.STABLE:
             if v < 0:
                 self.state = GraspState.UNSTABLE
-                self._raise()
+                self._raise(c.slip_jump_steps)
         else:
             if self._positive_run >= self._stable_ticks and contact:
                 self.state = GraspState.STABLE
@@ -198,8 +199,8 @@ class HinstController:
                 failed = True
         return self._command(v, changes, failed=failed)
 
-    def _raise(self) -> None:
-        self.kp = min(self.kp + self.kp_step, self.config.kp_max_nm_per_rad)
+    def _raise(self, steps: int = 1) -> None:
+        self.kp = min(self.kp + steps * self.kp_step, self.config.kp_max_nm_per_rad)
 
     def _command(self, v: int, changes: list[int], failed: bool = False) -> GripCommand:
         return GripCommand(

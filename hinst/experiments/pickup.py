@@ -58,8 +58,12 @@ class PickupConfig:
     settle_s: float = 0.2
     approach_s: float = 0.9
     grasp_timeout_s: float = 2.5
+    max_wait_s: float = 4.0  # a gated move may wait this long in all for a stable grasp
+    settle_after_grasp_s: float = 0.4  # hold still once stable, so the 0.4 s reference is of it
     lift_height_m: float = 0.10
-    lift_s: float = 1.0
+    liftoff_height_m: float = 0.015  # the first of it slowly, while the weight comes on the grip
+    liftoff_s: float = 0.6
+    lift_s: float = 0.9
     carry_distance_m: float = 0.25
     carry_s: float = 1.5  # minimum jerk: peak acceleration 5.77 d / T^2 = 0.64 m/s^2
     hold_s: float = 0.5
@@ -237,7 +241,7 @@ class PickupEpisode:
         self._try_peak = 0.0
         self.hand = SimHand(
             w,
-            plan.palm_at_height(c.grasp.approach_height_m),
+            plan.palm_backed_off(c.grasp.approach_height_m),
             plan.palm_orientation_xyzw,
             np.array(plan.q_open),
         )
@@ -351,7 +355,7 @@ class PickupEpisode:
         step = c.tick_s / duration_s
         cmd = None
         # budget: the nominal time plus the grasp timeout's worth of waiting
-        for _ in range(round((duration_s + c.grasp_timeout_s) / c.tick_s)):
+        for _ in range(round((duration_s + c.max_wait_s) / c.tick_s)):
             moving = cmd is None or cmd.stable or not gated
             p0 = progress
             p1 = min(1.0, progress + step) if moving else progress
@@ -383,21 +387,19 @@ class PickupEpisode:
         return np.array(self.world.pose(self.obj)[0]) - self.hand.position_m
 
     def _reapproach(self, plan: GraspPlan) -> None:
+        """From wherever the hand is, over the top, to the start of the new plan's approach."""
         c = self.config
         self._plan_now = plan
-        up = self.hand.position_m.copy()
-        up[2] = plan.palm_at_height(c.grasp.approach_height_m)[2]
-        self._move(Phase.RETREAT, up, c.retreat_s, gated=False)
-        self._move(
-            Phase.APPROACH,
-            plan.palm_at_height(c.grasp.approach_height_m),
-            c.retreat_s,
-            gated=False,
-        )
+        lift = np.array([0.0, 0.0, 0.06])
+        start = plan.palm_backed_off(c.grasp.approach_height_m)
+        self._move(Phase.RETREAT, self.hand.position_m + lift, 0.3, gated=False)
+        self._move(Phase.APPROACH, start + lift, c.retreat_s, gated=False)
+        self._move(Phase.APPROACH, start, 0.3, gated=False)
 
     def _attempt(self, plan: GraspPlan) -> TryRecord:
         c = self.config
         self._plan_now = plan
+        self.hand.set_opposition(sum(plan.fingers_used[:3]))
         self._try_peak = 0.0
         kp0 = getattr(self.controller, "kp_initial", None)
         kp0 = getattr(self.controller.config, "kp_nm_per_rad", kp0) if kp0 is None else kp0
@@ -425,6 +427,7 @@ class PickupEpisode:
         if not cmd.stable:
             self._open_and_rise(plan)
             return record("not_lifted", True, "grasp")
+        cmd = self._wait(Phase.GRASP, c.settle_after_grasp_s, until=lambda m: m.failed)
         ref = self._offset()
         lost_in: list[str | None] = [None]
 
@@ -438,12 +441,15 @@ class PickupEpisode:
             far = np.linalg.norm(off - ref) > c.lost_distance_m
             if lost_in[0] is None and (far or untouched[0] >= c.lost_ticks):
                 lost_in[0] = phase.value
-            return m.failed or self.crushed or lost_in[0] is not None
+            # the robot acts on what it perceives; the ground truth is only recorded
+            return m.failed or self.crushed
 
+        liftoff_goal = self.hand.position_m + np.array([0.0, 0.0, c.liftoff_height_m])
         lift_goal = self.hand.position_m + np.array([0.0, 0.0, c.lift_height_m])
         carry_goal = lift_goal + np.array([0.0, c.carry_distance_m, 0.0])
         place_goal = carry_goal - np.array([0.0, 0.0, c.lift_height_m - 0.003])
         stages = (
+            (Phase.LIFT, liftoff_goal, c.liftoff_s),
             (Phase.LIFT, lift_goal, c.lift_s),
             (Phase.CARRY, carry_goal, c.carry_s),
             (Phase.HOLD, None, c.hold_s),
@@ -468,7 +474,7 @@ class PickupEpisode:
                 rise = self.world.pose(self.obj)[0][2] - z_start
                 if rise < c.held_lift_m:
                     lost_in[0] = "hold"
-            if self.crushed or m.failed or lost_in[0] is not None:
+            if self.crushed or m.failed:
                 perceived = m.failed
                 break
         if self.crushed:
@@ -491,9 +497,9 @@ class PickupEpisode:
 
     def _open_and_rise(self, plan: GraspPlan) -> None:
         c = self.config
-        up = self.hand.position_m + np.array([0.0, 0.0, c.grasp.approach_height_m])
+        back = self.hand.position_m + c.grasp.approach_height_m * np.array(plan.approach_direction)
         self._wait(Phase.RETREAT, 0.2)
-        self._move(Phase.RETREAT, up, c.retreat_s, gated=False)
+        self._move(Phase.RETREAT, back, c.retreat_s, gated=False)
 
     def _judge_placement(self, placed: np.ndarray, expected: np.ndarray) -> str:
         """After the retreat: still held, fallen over, set down elsewhere, or success."""

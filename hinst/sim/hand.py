@@ -11,7 +11,8 @@ term). Wherever a finger is stopped by the object, the joint pushes with exactly
 apply the bounded servo keeps the light finger links stable at 250 Hz, which an explicit PD torque
 is not (the distal link's inertia is ~4e-6 kg m^2). Posture joints (finger rotation j0, thumb
 j12/j13) are held by a stiff servo that does not depend on ``kp``. The thumb's flexion gain is
-three times the fingers' so that it balances the three fingers it opposes.
+the sum of the
+opposing fingers' gains, so that it balances them.
 """
 
 from __future__ import annotations
@@ -44,7 +45,7 @@ class HandConfig:
     servo_speed_gain_per_s: float = 12.0
     max_joint_speed_rad_s: float = 1.6
     stiction_torque_nm: float = 0.002
-    thumb_gain_factor: float = 3.0
+    thumb_gain_factor: float = 3.0  # per opposing finger in use (see SimHand.set_opposition)
     skin_friction: float = 1.0
     mount_max_force_n: float = 400.0
 
@@ -161,6 +162,11 @@ class SimHand:
             maxForce=self.config.mount_max_force_n,
             physicsClientId=self.world.client,
         )
+
+    def set_opposition(self, fingers_in_use: int) -> None:
+        """The thumb balances the fingers it opposes: its gain is theirs times their number."""
+        f = self.config.thumb_gain_factor / 3.0 * max(1, fingers_in_use)
+        self._gain_scale = [1.0 if k < 12 else f for k in range(16)]
 
     def set_grip(self, q_target: np.ndarray, kp_nm_per_rad: float) -> None:
         self.q_target = [float(v) for v in q_target]
