@@ -509,9 +509,13 @@ class PickupEpisode:
         pos, orn = self.world.pose(self.obj)
         if pos[2] > self.spec.extents_m[2] / 2 + 0.03:
             return "not_released"
-        up = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
-        axis = 0 if (self.spec.shape == "cylinder" and self.spec.lying) else 2
-        if self.spec.shape != "sphere" and abs(up[2, axis]) < math.cos(math.radians(35)):
+        axis_z = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)[2, 2]  # body z, world z
+        tilt = math.radians(35)
+        if self.spec.shape == "cylinder" and self.spec.lying:
+            toppled = abs(axis_z) > math.sin(tilt)  # rolling is fine; standing up is not
+        else:
+            toppled = self.spec.shape != "sphere" and abs(axis_z) < math.cos(tilt)
+        if toppled:
             return "toppled"
         if math.hypot(placed[0] - expected[0], placed[1] - expected[1]) > c.place_tolerance_m:
             return "dropped"

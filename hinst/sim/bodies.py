@@ -16,8 +16,8 @@ import pybullet as p
 from hinst.objects import ObjectSpec
 from hinst.sim.world import World
 
-ROLLING_FRICTION = 0.0  # rolling and spinning friction add three solver rows per contact
-SPINNING_FRICTION = 0.0  # (2x slower steps); contacts keep Coulomb friction only
+ROLLING_FRICTION = 0.0  # rolling friction adds two solver rows per contact (slower steps)
+SPINNING_FRICTION = 0.002  # m: torsional friction of a soft fingertip patch (~2 mm radius)
 
 
 def resting_height_m(spec: ObjectSpec) -> float:
