@@ -68,6 +68,7 @@ def load_thresholds(path: str | Path | None = None) -> Thresholds:
 
 # -- the SVM threshold estimator ------------------------------------------------------------
 
+
 class ThresholdSVM(ClassifierMixin, BaseEstimator):
     """Linear-kernel SVM on 1-D values: the threshold between noise (0) and events (1).
 
@@ -135,7 +136,10 @@ class CalibrationConfig:
     svm_c: float = 10.0
 
     #: which events define each channel's threshold
-    events_for = {"pressure": ("contact", "disengage"), "interface": ("contact", "disengage", "slip")}
+    events_for = {
+        "pressure": ("contact", "disengage"),
+        "interface": ("contact", "disengage", "slip"),
+    }
 
 
 def reference_changes(trace: pd.DataFrame, window: ReferenceWindow | None = None) -> pd.DataFrame:
@@ -175,14 +179,10 @@ def extract_samples(trace: pd.DataFrame, config: CalibrationConfig | None = None
                         rows.append((ch, kind, finger, attempt, float(g.t_s[k]), float(d.max())))
         # maintain: no contact anywhere in the reference span, or a still, steady hold
         span = c.window.lags[1] + 1
-        quiet_air = (
-            pd.Series(~touching).rolling(span).min().fillna(0).astype(bool).to_numpy()
-        )
-        still = (
-            (g.phase == "hold").to_numpy()
-            & pd.Series(g.slip_speed_m_s < c.still_slip_m_s).rolling(span).min().fillna(0)
-            .astype(bool).to_numpy()
-            & touching
+        quiet_air = pd.Series(~touching).rolling(span).min().fillna(0).astype(bool).to_numpy()
+        steady = pd.Series((g.slip_speed_m_s < c.still_slip_m_s).to_numpy() & touching)
+        still = (g.phase == "hold").to_numpy() & (
+            steady.rolling(span).min().fillna(0).astype(bool).to_numpy()
         )
         for k in np.flatnonzero(quiet_air | still):
             for ch in ("pressure", "interface"):
@@ -208,8 +208,8 @@ class CalibrationResult:
         counts = self.samples.groupby(["channel", "kind"]).size()
         return {
             "version": THRESHOLDS_VERSION,
-            "pressure_threshold_v": round(self.thresholds.pressure_v, 6),
-            "interface_threshold_v": round(self.thresholds.interface_v, 6),
+            "pressure_threshold_v": self.thresholds.pressure_v,
+            "interface_threshold_v": self.thresholds.interface_v,
             "no_contact_sigma_v": {k: round(v, 7) for k, v in self.no_contact_sigma_v.items()},
             "above_3_sigma": self.above_3_sigma,
             "p90_time_to_threshold_after_contact_s": self.time_to_threshold_s,
@@ -280,8 +280,15 @@ def calibrate(config: CalibrationConfig | None = None) -> CalibrationResult:
         ctrl = FixedForceController(FixedForceConfig(c.kp_nm_per_rad))
         result, trace = run_pickup(cat[name], ctrl, seed=c.seed + k, trace=True)
         traces.append(trace)
-        pickups.append({"object": name, "seed": c.seed + k, "success": result.success,
-                        "failure": result.failure, "lift_m": result.tries[-1].lift_m})
+        pickups.append(
+            {
+                "object": name,
+                "seed": c.seed + k,
+                "success": result.success,
+                "failure": result.failure,
+                "lift_m": result.tries[-1].lift_m,
+            }
+        )
         s = extract_samples(trace, c)
         s["pickup"] = k
         parts.append(s)

@@ -119,6 +119,54 @@ def cmd_reproduce(args) -> int:
         raise BadInput(str(e)) from e
 
 
+def cmd_calibrate(args) -> int:
+    from dataclasses import replace
+
+    from hinst import paths
+    from hinst.calibration import CalibrationConfig, calibrate, save_thresholds
+
+    cfg = CalibrationConfig(seed=args.seed)
+    if args.kp is not None:
+        cfg = replace(cfg, kp_nm_per_rad=args.kp)
+    out = args.out or paths.THRESHOLDS
+    if not Path(out).parent.exists():
+        raise BadInput(f"cannot write {out}: folder {Path(out).parent} does not exist")
+    print(
+        f"one-object learning: {len(cfg.cups)} pickups of the paper cup "
+        f"(kp {cfg.kp_nm_per_rad} N m/rad, seeds {cfg.seed}..{cfg.seed + len(cfg.cups) - 1})"
+    )
+    result = calibrate(cfg)
+    path = save_thresholds(result, out)
+    d = result.to_json()
+    if args.json:
+        print(json.dumps(d, indent=1))
+        return 0
+    t = result.thresholds
+    s = result.no_contact_sigma_v
+    for p in result.pickups:
+        print(
+            f"  {p['object']:16s} seed {p['seed']}: lift {p['lift_m'] * 100:.1f} cm, "
+            f"{'held' if p['success'] else p['failure']}"
+        )
+    print(
+        f"Uthresh1 (pressure):  {1000 * t.pressure_v:.2f} mV  "
+        f"(3 sigma of no-contact noise: {3000 * s['pressure']:.2f} mV; "
+        f"{'above' if result.above_3_sigma['pressure'] else 'NOT above'})"
+    )
+    print(
+        f"Uthresh2 (interface): {1000 * t.interface_v:.2f} mV  "
+        f"(3 sigma of no-contact noise: {3000 * s['interface']:.2f} mV; "
+        f"{'above' if result.above_3_sigma['interface'] else 'NOT above'})"
+    )
+    tt = result.time_to_threshold_s
+    print(
+        f"after contact onset the change crosses the threshold within {tt['pressure']:.2f} s "
+        f"(pressure) / {tt['interface']:.2f} s (interface), 90 % of onsets"
+    )
+    print(f"wrote {path}")
+    return 0
+
+
 def cmd_track(args) -> int:
     from hinst.teaching.tracking import TrackingError, track_to_csv
 
@@ -199,6 +247,20 @@ def build_parser() -> argparse.ArgumentParser:
         help="render the episode from a fixed camera (every 3rd tick)",
     )
     p.set_defaults(func=cmd_pickup)
+
+    p = sub.add_parser(
+        "calibrate",
+        help="one-object learning: fit the thresholds from four paper-cup pickups",
+        description="Four pickups of the paper cup with one fixed grip (two empty, two 1/3 full "
+        "of water, which slips while lifted); per channel, a linear SVM separates the signal "
+        "changes at contact, disengagement and slip from the maintain-state noise. Writes "
+        "data/thresholds.json, which `hinst pickup --controller hinst` loads by default.",
+    )
+    p.add_argument("--seed", type=int, default=0, help="seed of the first pickup")
+    p.add_argument("--kp", type=float, metavar="NM_PER_RAD", help="the pickups' fixed grip gain")
+    p.add_argument("--out", type=Path, metavar="FILE", help="write here instead of data/")
+    p.add_argument("--json", action="store_true", help="print the whole file")
+    p.set_defaults(func=cmd_calibrate)
 
     p = sub.add_parser(
         "objects",

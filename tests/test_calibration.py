@@ -1,0 +1,106 @@
+"""One-object learning: the SVM threshold estimator and the calibration procedure."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+from sklearn.base import clone
+
+from hinst.calibration import (
+    CalibrationConfig,
+    ThresholdSVM,
+    calibrate,
+    extract_samples,
+    fit_thresholds,
+    load_thresholds,
+    save_thresholds,
+)
+
+
+def synthetic(threshold: float, rng, n_noise=800, n_events=40):
+    """Noise below ``threshold - gap`` and events above ``threshold + gap``: the max-margin
+    threshold is ``threshold``."""
+    gap = 0.2 * threshold
+    noise = rng.uniform(0, threshold - gap, n_noise)
+    noise[0] = threshold - gap  # the closest noise sample
+    events = rng.uniform(threshold + gap, 5 * threshold, n_events)
+    events[0] = threshold + gap  # the closest event
+    X = np.r_[noise, events]
+    y = np.r_[np.zeros(n_noise, int), np.ones(n_events, int)]
+    return X, y
+
+
+@pytest.mark.parametrize("threshold", [0.002, 0.02, 0.2])
+def test_svm_recovers_a_known_threshold(threshold):
+    X, y = synthetic(threshold, np.random.default_rng(0))
+    m = ThresholdSVM(C=1000.0).fit(X, y)
+    assert m.threshold_ == pytest.approx(threshold, rel=0.02)
+    assert m.score(X, y) == 1.0
+    assert m.margin_ == pytest.approx(0.2 * threshold, rel=0.05)
+
+
+def test_estimator_contract():
+    X, y = synthetic(0.01, np.random.default_rng(1))
+    m = ThresholdSVM()
+    assert m.fit(X, y) is m
+    assert hasattr(m, "threshold_") and hasattr(m, "svm_") and hasattr(m, "classes_")
+    c = clone(m)
+    assert not hasattr(c, "threshold_") and c.get_params() == m.get_params()
+    assert m.predict(np.array([0.0, 1.0])).tolist() == [0, 1]
+    with pytest.raises(ValueError, match="both"):
+        ThresholdSVM().fit(X[:10], np.zeros(10, int))
+
+
+def synthetic_trace() -> pd.DataFrame:
+    """One finger: 0.5 s in the air, contact (both channels step up), a slip, release."""
+    dt = 0.02
+    rows = []
+    for k in range(200):
+        t = k * dt
+        f = 2.0 if 40 <= k < 160 else 0.0
+        slip = 0.05 if 100 <= k < 105 else 0.0
+        p = 1.0 + (0.1 if f else 0.0)
+        i = 0.6 + (0.3 if f else 0.0) + (0.3 if slip else 0.0)
+        phase = "approach" if k < 40 else ("hold" if k < 160 else "release")
+        rows.append(
+            dict(
+                t_s=t,
+                finger="index",
+                phase=phase,
+                normal_force_n=f,
+                slip_speed_m_s=slip,
+                pressure_v=p + 0.0003 * np.sin(k),
+                interface_v=i + 0.0005 * np.cos(k),
+                **{"try": 0},
+            )
+        )
+    return pd.DataFrame(rows)
+
+
+def test_event_and_noise_extraction_on_a_known_trace():
+    s = extract_samples(synthetic_trace())
+    kinds = s.groupby(["channel", "kind"]).size()
+    assert kinds[("pressure", "contact")] == 1 and kinds[("pressure", "disengage")] == 1
+    assert kinds[("interface", "slip")] == 1
+    ev = s[(s.channel == "pressure") & (s.kind == "contact")].change_v.iloc[0]
+    assert ev == pytest.approx(0.1, abs=0.002)
+    noise = s[(s.kind == "noise") & (s.channel == "pressure")].change_v
+    assert len(noise) > 50 and noise.max() < 0.002
+    thr, _ = fit_thresholds(s)
+    assert 0.002 < thr.pressure_v < 0.1 and 0.002 < thr.interface_v < 0.3
+
+
+@pytest.mark.sim
+def test_calibration_on_the_paper_cup(tmp_path):
+    result = calibrate(CalibrationConfig())
+    t = result.thresholds
+    # the paper's check: both thresholds above 3 sigma of the no-contact noise
+    assert result.above_3_sigma == {"pressure": True, "interface": True}
+    assert t.pressure_v > 3 * result.no_contact_sigma_v["pressure"]
+    # the stable criterion's basis: the change crosses the threshold within ~0.1 s of contact
+    assert result.time_to_threshold_s["pressure"] <= 0.12
+    path = save_thresholds(result, tmp_path / "thresholds.json")
+    assert load_thresholds(path) == t
+    counts = result.samples.groupby("kind").size()
+    assert {"contact", "disengage", "slip", "noise"} <= set(counts.index)
