@@ -25,7 +25,7 @@ class Script:
 
     def run(self, phase: Phase, ticks: int, dp: float = 0.0, di: float = 0.0, until=None):
         cmd = None
-        for k in range(ticks):
+        for _ in range(ticks):
             self.p += dp
             self.i += di
             cmd = self.c.update(TactileReading(self.t, [self.p] * 4, [self.i] * 4, phase))
