@@ -5,8 +5,9 @@ Prints:
    table and vote), over a large batch of random channel changes; target < 100 ns;
 2. microseconds per Hinst controller tick (sensor volts in, command out: reference window,
    channel changes, table, vote, grasp state, Kp), in plain Python; target < 20 us;
-3. microseconds per tick of the whole sensing-and-control path inside a simulated pickup (contact
-   read-out, sensor model, controller), against the physics step.
+3. microseconds per controller tick inside a simulated Hinst pickup (sensor reading to command,
+   with the physics running between ticks), and what the sensor model (the simulated hardware)
+   adds; target < 20 us for the controller.
 
 Usage: python benchmarks/cognition_latency.py [--decisions N] [--repeats R]
 """
@@ -60,6 +61,19 @@ def controller_us_per_tick(ticks: int, repeats: int) -> float:
     return best_of(loop, repeats) / ticks * 1e6
 
 
+def pickup_loop_us_per_tick(seed: int = 0) -> tuple[float, float, int]:
+    """Controller time (reading to command) and sensor-model time per tick inside a real Hinst
+    pickup (calibrated thresholds); the physics runs between ticks, so caches are cold."""
+    from hinst.calibration import load_thresholds
+    from hinst.experiments.pickup import PickupEpisode
+    from hinst.objects import load_catalog
+
+    spec = load_catalog()["paper_cup_water"]
+    ep = PickupEpisode(spec, HinstController(load_thresholds()), seed=seed)
+    ep.run()
+    return ep.control_s / ep.tick * 1e6, ep.sensor_s / ep.tick * 1e6, ep.tick
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("--decisions", type=int, default=2_000_000)
@@ -74,6 +88,12 @@ def main() -> None:
     print(
         f"Hinst controller tick (volts in, command out):       {us:.2f} us per tick "
         f"(target < 20 us) {'OK' if us < 20 else 'MISSED'}"
+    )
+    us, sensor_us, n = pickup_loop_us_per_tick()
+    print(
+        f"in a simulated Hinst pickup ({n} ticks), sensor reading to command: {us:.2f} us per "
+        f"tick (target < 20 us) {'OK' if us < 20 else 'MISSED'}; the sensor model itself (the "
+        f"simulated hardware) adds {sensor_us:.2f} us"
     )
 
 

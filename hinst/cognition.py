@@ -14,7 +14,6 @@ outnumber negatives, negative if the reverse, maintain if equal, i.e. the sign o
 
 from __future__ import annotations
 
-from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
@@ -120,8 +119,9 @@ class ReferenceWindow:
 class ChangeDetector:
     """Streaming per-finger channel changes against the reference window, then table and vote.
 
-    ``update`` costs a few microseconds in plain Python (small numpy arrays are slower than floats
-    at this size). Until the window has filled, every change is 0 (flat).
+    Plain Python on flat ring buffers with running window sums: a few microseconds a tick (small
+    numpy arrays are slower than floats at this size). Until the window has filled, every change
+    is 0 (flat).
     """
 
     def __init__(
@@ -130,55 +130,69 @@ class ChangeDetector:
         self.thresholds = thresholds
         self.window = window or ReferenceWindow()
         self.n = n_fingers
-        near, far = self.window.lags
-        self._near, self._far = near, far
-        self._count = far - near + 1
-        self._hist: deque[tuple[list[float], list[float]]] = deque(maxlen=far + 1)
-        self._sum_p = [0.0] * n_fingers
-        self._sum_i = [0.0] * n_fingers
+        self._near, self._far = self.window.lags
+        self._count = self._far - self._near + 1
+        self.reset()
 
     def reset(self) -> None:
-        self._hist.clear()
+        size = self._far + 1
+        self._buf_p = [[0.0] * self.n for _ in range(size)]
+        self._buf_i = [[0.0] * self.n for _ in range(size)]
+        self._head = 0  # where the next sample goes
+        self._filled = 0
         self._sum_p = [0.0] * self.n
         self._sum_i = [0.0] * self.n
 
     def reference(self) -> tuple[list[float], list[float]] | None:
-        if len(self._hist) <= self._far:
+        if self._filled <= self._far:
             return None
         c = self._count
         return [s / c for s in self._sum_p], [s / c for s in self._sum_i]
 
-    def update(
-        self, pressure: list[float], interface: list[float]
-    ) -> tuple[list[int], list[int], list[int], int]:
+    def update(self, pressure, interface) -> tuple[list[int], list[int], list[int], int]:
         """Add one sample. Returns (pressure changes, interface changes, contact changes, vote)."""
-        h = self._hist
-        near, far = self._near, self._far
-        # the window moves: the sample now at lag `near` enters, the one past `far` leaves
-        if len(h) >= near:
-            p_in, i_in = h[-near] if near > 0 else (pressure, interface)
-            for k in range(self.n):
-                self._sum_p[k] += p_in[k]
-                self._sum_i[k] += i_in[k]
-        if len(h) == far + 1:
-            p_out, i_out = h[0]
-            for k in range(self.n):
-                self._sum_p[k] -= p_out[k]
-                self._sum_i[k] -= i_out[k]
-        h.append((list(pressure), list(interface)))
-        zeros = [0] * self.n
-        if len(h) <= far:
+        n, near, far = self.n, self._near, self._far
+        size = far + 1
+        head = self._head
+        bp, bi = self._buf_p, self._buf_i
+        sum_p, sum_i = self._sum_p, self._sum_i
+        filled = self._filled
+        # the window moves: the sample that is now `near` old enters, the one past `far` leaves
+        if filled >= near:
+            slot = (head - near) % size
+            ep, ei = bp[slot], bi[slot]
+            for k in range(n):
+                sum_p[k] += ep[k]
+                sum_i[k] += ei[k]
+        if filled == size:
+            lp, li = bp[head], bi[head]
+            for k in range(n):
+                sum_p[k] -= lp[k]
+                sum_i[k] -= li[k]
+        row_p, row_i = bp[head], bi[head]
+        for k in range(n):
+            row_p[k] = pressure[k]
+            row_i[k] = interface[k]
+        self._head = (head + 1) % size
+        if filled < size:
+            filled += 1
+            self._filled = filled
+        if filled <= far:
+            zeros = [0] * n
             return zeros, zeros, zeros, 0
-        c = self._count
+        inv = 1.0 / self._count
         tp, ti = self.thresholds.pressure_v, self.thresholds.interface_v
-        dp_codes, di_codes, changes = [], [], []
-        for k in range(self.n):
-            dp = pressure[k] - self._sum_p[k] / c
-            di = interface[k] - self._sum_i[k] / c
+        table = _TABLE_TUPLE
+        dp_codes, di_codes, changes = [0] * n, [0] * n, [0] * n
+        total = 0
+        for k in range(n):
+            dp = pressure[k] - sum_p[k] * inv
+            di = interface[k] - sum_i[k] * inv
             cp = 1 if dp > tp else (-1 if dp < -tp else 0)
             ci = 1 if di > ti else (-1 if di < -ti else 0)
-            dp_codes.append(cp)
-            di_codes.append(ci)
-            changes.append(_TABLE_TUPLE[3 * ci + cp + 4])
-        s = sum(changes)
-        return dp_codes, di_codes, changes, (s > 0) - (s < 0)
+            dp_codes[k] = cp
+            di_codes[k] = ci
+            ch = table[3 * ci + cp + 4]
+            changes[k] = ch
+            total += ch
+        return dp_codes, di_codes, changes, (total > 0) - (total < 0)

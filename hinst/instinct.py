@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 from enum import Enum, IntEnum
+from typing import NamedTuple
 
 from hinst.cognition import ChangeDetector, ReferenceWindow, Thresholds
 
@@ -52,9 +53,12 @@ class Phase(Enum):
 HOLDING_PHASES = frozenset({Phase.LIFT, Phase.CARRY, Phase.HOLD, Phase.PLACE})
 
 
-@dataclass(frozen=True)
-class TactileReading:
-    """One 50 Hz sample: time, four fingers' volts (index, middle, ring, thumb), the task phase."""
+class TactileReading(NamedTuple):
+    """One 50 Hz sample: time, four fingers' volts (index, middle, ring, thumb), the task phase.
+
+    (NamedTuples, not frozen dataclasses, for the per-tick records: they are as immutable and
+    several times cheaper to create, which matters at 50 Hz beside the physics.)
+    """
 
     t_s: float
     pressure_v: tuple[float, ...] | list[float]
@@ -62,8 +66,7 @@ class TactileReading:
     phase: Phase
 
 
-@dataclass(frozen=True)
-class GripCommand:
+class GripCommand(NamedTuple):
     """What the hand should do: PD gain (N m/rad) and finger closure (0 open .. 1 closed)."""
 
     kp_nm_per_rad: float
@@ -136,16 +139,20 @@ class HinstController:
         self.reset()
 
     # -- the tick ----------------------------------------------------------------------------
-    def _in_contact(self, pressure: list[float]) -> bool:
-        if self.baseline is None:
+    def _in_contact(self, pressure) -> bool:
+        base = self.baseline
+        if base is None:
             return False
         thr = self.thresholds.pressure_v
-        return any(p - b > thr for p, b in zip(pressure, self.baseline, strict=True))
+        for k in range(len(base)):
+            if pressure[k] - base[k] > thr:
+                return True
+        return False
 
     def update(self, reading: TactileReading) -> GripCommand:
         c = self.config
-        pressure = list(reading.pressure_v)
-        _, _, changes, v = self.detector.update(pressure, list(reading.interface_v))
+        pressure = reading.pressure_v
+        _, _, changes, v = self.detector.update(pressure, reading.interface_v)
         phase = reading.phase
         failed = False
         if phase is Phase.APPROACH:
@@ -158,7 +165,7 @@ class HinstController:
             self.closure = 0.0
             return self._command(v, changes)
         if self.baseline is None:  # no approach seen: take this sample as the baseline
-            self.baseline = pressure
+            self.baseline = list(pressure)
         contact = self._in_contact(pressure)
         self._positive_run = self._positive_run + 1 if v > 0 else 0
 

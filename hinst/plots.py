@@ -125,3 +125,109 @@ def _mark_phases(axes, one: pd.DataFrame) -> None:
         axes[0].annotate(
             ph[k], (t[k], 1.0), xycoords=("data", "axes fraction"), fontsize=7, va="bottom"
         )
+
+
+KIND_COLORS = {
+    "noise": "#7f8c8d",
+    "contact": "#27ae60",
+    "disengage": "#2980b9",
+    "slip": "#c0392b",
+}
+
+
+def figS5_threshold_calibration(result):
+    """Fig. S5: event changes vs maintain-state noise per channel, the SVM threshold, 3 sigma."""
+    samples = result.samples
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4))
+    thr = {"pressure": result.thresholds.pressure_v, "interface": result.thresholds.interface_v}
+    names = {"pressure": "pressure, Uthresh1", "interface": "interface, Uthresh2"}
+    used = result.config.events_for
+    for ax, ch in zip(axes, ("pressure", "interface"), strict=True):
+        s = samples[samples.channel == ch]
+        lo = max(1e-6, s.change_v[s.change_v > 0].min())
+        bins = np.logspace(np.log10(lo), np.log10(s.change_v.max() * 1.1), 50)
+        for kind in ("noise", "contact", "disengage", "slip"):
+            v = s[s.kind == kind].change_v
+            if v.empty:
+                continue
+            label = f"{kind} (n={len(v)})" + (
+                "" if kind == "noise" or kind in used[ch] else ", not used"
+            )
+            ax.hist(
+                v,
+                bins=bins,
+                alpha=0.55,
+                color=KIND_COLORS[kind],
+                label=label,
+                density=False,
+                log=True,
+            )
+        ax.set_xscale("log")
+        ax.axvline(thr[ch], color="k", lw=1.8, label=f"SVM threshold {1000 * thr[ch]:.1f} mV")
+        sig3 = 3 * result.no_contact_sigma_v[ch]
+        ax.axvline(
+            sig3, color="k", lw=1.2, ls="--", label=f"3 sigma no-contact {1000 * sig3:.2f} mV"
+        )
+        ax.set_xlabel("|change against reference| (V)")
+        ax.set_ylabel("samples")
+        ax.set_title(names[ch])
+        ax.legend(fontsize=8, frameon=False)
+    fig.suptitle("One-object learning: signal changes at events vs noise, four paper-cup pickups")
+    fig.tight_layout()
+    return fig
+
+
+def fig3cde_cognition(trace: pd.DataFrame, title: str = ""):
+    """Fig. 3C-E on a real trace: each finger's contact change, the vote, grasp state, Kp."""
+    from matplotlib.colors import ListedColormap
+
+    fingers = list(dict.fromkeys(trace.finger))
+    one = trace[trace.finger == fingers[0]].reset_index(drop=True)
+    t = one.t_s.to_numpy()
+    codes = np.vstack([trace[trace.finger == f].change.to_numpy() for f in fingers])
+    fig, ax = plt.subplots(
+        5, 1, figsize=(11, 9), sharex=True, gridspec_kw={"height_ratios": [1.2, 0.6, 0.8, 1, 1]}
+    )
+    cmap = ListedColormap(["#c0392b", "#ecf0f1", "#27ae60"])
+    ax[0].pcolormesh(
+        np.r_[t, t[-1] + 0.02],
+        np.arange(len(fingers) + 1),
+        codes,
+        cmap=cmap,
+        vmin=-1.5,
+        vmax=1.5,
+        shading="flat",
+    )
+    ax[0].set_yticks(np.arange(len(fingers)) + 0.5, fingers)
+    ax[0].set_title(
+        "(C) contact change per finger: green positive, red negative, blank maintain",
+        fontsize=9,
+        loc="left",
+    )
+    ax[1].step(t, one.vote, where="post", color="k")
+    ax[1].set_yticks([-1, 0, 1], ["neg", "keep", "pos"])
+    ax[1].set_title("vote", fontsize=9, loc="left")
+    state = one.grasp_state.map({"no_contact": 0, "unstable": 1, "stable": 2})
+    ax[2].step(t, state, where="post", color="#8e44ad")
+    ax[2].set_yticks([0, 1, 2], ["no contact", "unstable", "stable"])
+    ax[2].set_title("(D) grasp state", fontsize=9, loc="left")
+    ax[3].plot(t, one.kp_nm_per_rad, color="k")
+    ax[3].set_ylabel("Kp (N m/rad)")
+    ax3b = ax[3].twinx()
+    ax3b.plot(t, one.grip_force_n, color="#e67e22", lw=1)
+    ax3b.set_ylabel("grip (N)", color="#e67e22")
+    ax[3].set_title("(E) control: grip gain Kp and the grip force it gives", fontsize=9, loc="left")
+    ax[4].plot(t, 100 * (one.object_z_m - one.object_z_m.iloc[0]), color="#2c3e50")
+    ax[4].set_ylabel("object rise (cm)")
+    for f in fingers:
+        g = trace[trace.finger == f]
+        ax4b = ax[4]
+        ax4b.plot(
+            g.t_s, 1000 * g.slip_speed_m_s / 10, lw=0.6, alpha=0.6, color=FINGER_COLORS.get(f)
+        )
+    ax[4].set_title("object rise; thin lines: fingertip slip speed (cm/s)", fontsize=9, loc="left")
+    ax[4].set_xlabel("time (s)")
+    _mark_phases(ax, one)
+    fig.suptitle(title)
+    fig.tight_layout()
+    return fig

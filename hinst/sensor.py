@@ -116,8 +116,12 @@ class TactileSensor:
         self._spikes = spikes.tolist()
         self._k = 0
 
-    def read(self, contacts: list[FingerContact]) -> tuple[list[float], list[float]]:
-        """Advance one sample with these contacts; return (pressure_v, interface_v) per finger."""
+    def read(self, contacts) -> tuple[list[float], list[float]]:
+        """Advance one sample; return (pressure_v, interface_v) per finger.
+
+        ``contacts``: four objects with ``normal_force_n`` and ``slip_speed_m_s`` (for example
+        :class:`FingerContact`, or the simulator's fingertip read-outs).
+        """
         c = self.config
         if self._noise is None or self._k >= len(self._noise):
             self._refill()
@@ -127,36 +131,47 @@ class TactileSensor:
         t = self.t_s
         self.t_s = t + c.sample_period_s
         s = self._state
-        if any(a <= t < b for a, b in c.dropouts_s):
+        if c.dropouts_s and any(a <= t < b for a, b in c.dropouts_s):
             return list(s.last_p), list(s.last_i)
+        exp = math.exp
+        a_p, a_i, a_s = self._a_p, self._a_i, self._a_s
+        det = c.detection_limit_n
+        p_span, p_sat = c.pressure_span_v, c.pressure_saturation_n
+        i_span, i_area = c.interface_contact_span_v, c.interface_area_force_n
+        s_span, v_ref2 = c.slip_span_v, c.slip_speed_ref_m_s**2
+        gain = c.spike_gain
+        p0, i0 = c.pressure_baseline_v, c.interface_baseline_v
+        dead = c.dead_fingers
+        sp, sc, ss = s.pressure, s.contact, s.slip
         pressure = [0.0] * N_FINGERS
         interface = [0.0] * N_FINGERS
-        v_ref2 = c.slip_speed_ref_m_s**2
         for k in range(N_FINGERS):
             f = contacts[k].normal_force_n
-            if f < c.detection_limit_n:
+            if f < det:
                 f = 0.0
-            p_target = c.pressure_span_v * (1.0 - math.exp(-f / c.pressure_saturation_n))
-            c_target = c.interface_contact_span_v * (1.0 - math.exp(-f / c.interface_area_force_n))
-            v = contacts[k].slip_speed_m_s if f > 0.0 else 0.0
-            s_target = c.slip_span_v * v * v / (v * v + v_ref2)
-            rise_p = max(p_target - s.pressure[k], 0.0)
-            rise_i = max(c_target - s.contact[k], 0.0)
-            s.pressure[k] += self._a_p * (p_target - s.pressure[k])
-            s.contact[k] += self._a_i * (c_target - s.contact[k])
-            s.slip[k] += self._a_s * (s_target - s.slip[k])
-            if k in c.dead_fingers:
-                pressure[k] = c.pressure_baseline_v + noise[k]
-                interface[k] = c.interface_baseline_v + noise[N_FINGERS + k]
+                v = 0.0
+            else:
+                v = contacts[k].slip_speed_m_s
+            p_target = p_span * (1.0 - exp(-f / p_sat))
+            c_target = i_span * (1.0 - exp(-f / i_area)) if f > 0.0 else 0.0
+            s_target = s_span * v * v / (v * v + v_ref2)
+            rise_p = p_target - sp[k]
+            rise_i = c_target - sc[k]
+            sp[k] += a_p * rise_p
+            sc[k] += a_i * rise_i
+            ss[k] += a_s * (s_target - ss[k])
+            if dead and k in dead:
+                pressure[k] = p0 + noise[k]
+                interface[k] = i0 + noise[N_FINGERS + k]
                 continue
             pressure[k] = (
-                c.pressure_baseline_v + s.pressure[k] + c.spike_gain * rise_p * spikes[k] + noise[k]
+                p0 + sp[k] + (gain * rise_p * spikes[k] if rise_p > 0.0 else 0.0) + noise[k]
             )
             interface[k] = (
-                c.interface_baseline_v
-                + s.contact[k]
-                + s.slip[k]
-                + c.spike_gain * rise_i * spikes[N_FINGERS + k]
+                i0
+                + sc[k]
+                + ss[k]
+                + (gain * rise_i * spikes[N_FINGERS + k] if rise_i > 0.0 else 0.0)
                 + noise[N_FINGERS + k]
             )
         s.last_p = pressure

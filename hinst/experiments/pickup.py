@@ -28,6 +28,7 @@ attempts; a crushed object or one off the table ends the episode.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -37,7 +38,7 @@ import numpy as np
 from hinst.grasp import GraspConfig, GraspPlan, plan_grasp
 from hinst.instinct import GripCommand, Phase, TactileReading
 from hinst.objects import ObjectSpec
-from hinst.sensor import FingerContact, SensorConfig, TactileSensor
+from hinst.sensor import SensorConfig, TactileSensor
 
 FAILURE_MODES = ("not_lifted", "slipped", "dropped", "crushed", "toppled", "not_released")
 
@@ -248,6 +249,8 @@ class PickupEpisode:
         self.video = _Video(self._video_path, self._video_every) if self._video_path else None
         self.t = 0.0
         self.tick = 0
+        self.control_s = 0.0
+        self.sensor_s = 0.0
         self.attempt = 0
         self.peak_grip = 0.0
         self.crushed = False
@@ -301,9 +304,13 @@ class PickupEpisode:
         """One 20 ms tick: sense, decide, apply; ``mount_at(substep_fraction)`` moves the hand."""
         hand = self.hand
         fingers = hand.read_fingers()
-        contacts = [FingerContact(f.normal_force_n, f.slip_speed_m_s) for f in fingers]
+        t0 = time.perf_counter()
+        contacts = fingers  # read-outs carry normal_force_n and slip_speed_m_s
         p_v, i_v = self.sensor.read(contacts)
+        t1 = time.perf_counter()
         cmd = self.controller.update(TactileReading(self.t, p_v, i_v, phase))
+        self.sensor_s += t1 - t0  # the simulated sensor hardware
+        self.control_s += time.perf_counter() - t1  # sensor reading to command
         s = cmd.closure
         qo, qc = self._plan_now.q_open, self._plan_now.q_close
         hand.set_grip([a + s * (b - a) for a, b in zip(qo, qc, strict=True)], cmd.kp_nm_per_rad)

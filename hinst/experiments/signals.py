@@ -46,3 +46,14 @@ def event_changes(
             row[f"{ch[:-2]} range (V)"] = float(after[ch].max() - after[ch].min())
         rows.append(row)
     return pd.DataFrame(rows).set_index("event")
+
+
+def hinst_pickup(
+    name: str = "paper_cup_water", seed: int = 0, thresholds_path=None
+) -> tuple[PickupResult, pd.DataFrame]:
+    """One Hinst pickup (calibrated thresholds from ``data/thresholds.json``), with trace."""
+    from hinst.calibration import load_thresholds
+    from hinst.instinct import HinstController
+
+    spec = load_catalog()[name]
+    return run_pickup(spec, HinstController(load_thresholds(thresholds_path)), seed, trace=True)
