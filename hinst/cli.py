@@ -60,6 +60,19 @@ def _object(name_or_path: str):
 def cmd_objects(args) -> int:
     from hinst.objects import load_catalog
 
+    if args.generate is not None:
+        from hinst.generate import generate_objects, write_objects
+
+        if args.generate < 1:
+            raise BadInput(f"--generate needs a positive number of objects, got {args.generate}")
+        if args.out is None:
+            raise BadInput("--generate needs --out DIR (the folder for the new YAML objects)")
+        paths = write_objects(generate_objects(args.generate, args.seed), args.out)
+        print(
+            f"wrote {len(paths)} objects to {args.out}/ (seed {args.seed}); benchmark them with "
+            f"hinst benchmark --objects {args.out}"
+        )
+        return 0
     cat = load_catalog(args.catalog)
     specs = [s for s in cat.values() if not args.category or args.category in s.categories]
     if args.json:
@@ -167,6 +180,80 @@ def cmd_calibrate(args) -> int:
     return 0
 
 
+def cmd_benchmark(args) -> int:
+    from hinst.experiments.benchmark import BenchmarkError, make_trials, run_benchmark
+    from hinst.objects import ObjectSpecError, load_catalog, load_objects
+
+    try:
+        if args.objects == "catalog":
+            specs, errors = list(load_catalog().values()), []
+        else:
+            if not Path(args.objects).exists():
+                raise BadInput(f"--objects {args.objects}: no such file or folder")
+            specs, errors = load_objects(args.objects)
+    except ObjectSpecError as e:
+        raise BadInput(str(e)) from e
+    for e in errors:
+        print(f"skipping a broken object: {e}", file=sys.stderr)
+    if not specs:
+        raise BadInput(f"--objects {args.objects}: no valid object to run")
+    if args.only:
+        keep = set(args.only.split(","))
+        specs = [s for s in specs if s.name in keep]
+    try:
+        trials = make_trials(
+            specs,
+            args.controllers.split(","),
+            args.trials,
+            args.seed,
+            faults=(args.fault or "none").split(","),
+        )
+        table = run_benchmark(
+            trials,
+            args.out,
+            jobs=args.jobs,
+            backend=args.backend,
+            scheduler=args.scheduler,
+            progress=not args.no_progress,
+        )
+    except BenchmarkError as e:
+        raise BadInput(str(e)) from e
+    except OSError as e:
+        print(
+            f"hinst benchmark: stopped: {e}. Every finished trial is saved in "
+            f"{args.out}/trials.jsonl; run the same command again to resume.",
+            file=sys.stderr,
+        )
+        return 1
+    except Exception as e:  # a worker died (joblib TerminatedWorkerError, dask KilledWorker)
+        if type(e).__name__ in ("TerminatedWorkerError", "KilledWorker", "CancelledError"):
+            print(
+                f"hinst benchmark: a worker died ({type(e).__name__}). Every finished trial "
+                f"is saved in {args.out}/trials.jsonl; run the same command again to resume.",
+                file=sys.stderr,
+            )
+            return 1
+        raise
+    summary = (
+        table.groupby(["controller", "fault"])
+        .agg(
+            trials=("success", "size"),
+            success=("success", "mean"),
+            duration_s=("duration_s", "median"),
+            retries=("retries", "mean"),
+        )
+        .reset_index()
+    )
+    print(summary.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    print(
+        f"\n{len(table)} trials; table: {args.out}/results.csv; every trial: "
+        f"{args.out}/trials.jsonl"
+    )
+    if errors:
+        print(f"{len(errors)} broken object file(s) skipped (named above)", file=sys.stderr)
+    return 0
+
+
 def cmd_track(args) -> int:
     from hinst.teaching.tracking import TrackingError, track_to_csv
 
@@ -249,6 +336,44 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_pickup)
 
     p = sub.add_parser(
+        "benchmark",
+        help="many seeded pickups of many objects with several controllers (parallel, resumable)",
+        description="Run trials (object x controller x trial x fault) on all cores, write each "
+        "finished trial to OUT/trials.jsonl at once, skip the ones already there (resume), and "
+        "write the tidy table OUT/results.csv. Trial k has seed SEED*1000+k for every controller "
+        "(a paired comparison). Controllers: hinst, fixed, fixed:KP (grip gain, N m/rad), romano. "
+        "Faults: none, dead_sensor, noise_3x, dropout_0.2s, push.",
+        formatter_class=fmt,
+    )
+    p.add_argument(
+        "--objects",
+        default="catalog",
+        metavar="catalog|PATH",
+        help="the catalog, a catalog file, one YAML object, or a folder of them",
+    )
+    p.add_argument(
+        "--controllers",
+        default="hinst,fixed",
+        metavar="NAMES",
+        help="comma-separated: hinst, fixed, fixed:KP, romano (default hinst,fixed)",
+    )
+    p.add_argument("--trials", type=int, default=10, help="trials per object and controller")
+    p.add_argument("--seed", type=int, default=0, help="base seed")
+    p.add_argument("--fault", metavar="NAMES", help="comma-separated faults (default none)")
+    p.add_argument("--only", metavar="NAMES", help="only these objects (comma-separated)")
+    p.add_argument("--out", type=Path, required=True, metavar="DIR", help="results folder")
+    p.add_argument("--jobs", type=int, help="parallel workers (default: all cores)")
+    p.add_argument(
+        "--backend",
+        default="joblib",
+        choices=("joblib", "dask"),
+        help="joblib (this machine) or dask (a dask.distributed cluster)",
+    )
+    p.add_argument("--scheduler", metavar="ADDRESS", help="dask scheduler, e.g. tcp://host:8786")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(func=cmd_benchmark)
+
+    p = sub.add_parser(
         "calibrate",
         help="one-object learning: fit the thresholds from four paper-cup pickups",
         description="Four pickups of the paper cup with one fixed grip (two empty, two 1/3 full "
@@ -270,6 +395,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--category", help="only objects in this category (e.g. fragile)")
     p.add_argument("--catalog", type=Path, metavar="FILE", help="another catalog file")
     p.add_argument("--json", action="store_true", help="print JSON")
+    p.add_argument(
+        "--generate",
+        type=int,
+        metavar="N",
+        help="instead: write N random new objects across the catalog's ranges",
+    )
+    p.add_argument("--seed", type=int, default=0, help="seed of --generate")
+    p.add_argument("--out", type=Path, metavar="DIR", help="folder for --generate")
     p.set_defaults(func=cmd_objects)
 
     p = sub.add_parser(

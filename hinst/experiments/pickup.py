@@ -79,6 +79,8 @@ class PickupConfig:
     min_lift_m: float = 0.02
     held_lift_m: float = 0.05
     place_tolerance_m: float = 0.04
+    push_force_n: float = 0.0  # fault study: shove the object sideways halfway through the carry
+    push_duration_s: float = 0.1
     grasp: GraspConfig = GraspConfig()
     sensor: SensorConfig = SensorConfig()
 
@@ -370,6 +372,9 @@ class PickupEpisode:
             def at(f, p0=p0, p1=p1):
                 return start + (goal - start) * _min_jerk(p0 + (p1 - p0) * f)
 
+            if phase is Phase.CARRY and c.push_force_n > 0 and p0 < 0.5 <= p1:
+                steps = round(c.push_duration_s / self.world.config.dt_s)
+                self.world.push(self.obj, (c.push_force_n, 0.0, 0.0), steps)
             cmd = self._step_tick(phase, at)
             progress = p1
             if until is not None and until(cmd):

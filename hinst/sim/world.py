@@ -64,6 +64,7 @@ class World:
             raise SimulationError("could not start a pybullet DIRECT client")
         self.table = -1
         self._weights: list[tuple[int, list[float]]] = []
+        self._pushes: list[list] = []
         self.reset()
 
     # -- lifecycle ---------------------------------------------------------------------------
@@ -72,6 +73,7 @@ class World:
         c = self.config
         p.resetSimulation(physicsClientId=self.client)
         self._weights = []
+        self._pushes = []
         p.setGravity(0, 0, 0, physicsClientId=self.client)
         p.setPhysicsEngineParameter(
             fixedTimeStep=c.dt_s,
@@ -120,11 +122,21 @@ class World:
         mass = p.getDynamicsInfo(body, -1, physicsClientId=self.client)[0]
         self._weights.append((body, [0.0, 0.0, -mass * self.config.gravity_m_s2]))
 
+    def push(self, body: int, force_n: tuple[float, float, float], steps: int) -> None:
+        """Apply ``force_n`` (world frame) at ``body``'s centre of mass for the next ``steps``."""
+        self._pushes.append([body, list(force_n), int(steps)])
+
     def step(self) -> None:
         cid = self.client
         for body, weight in self._weights:
             com = p.getBasePositionAndOrientation(body, physicsClientId=cid)[0]
             p.applyExternalForce(body, -1, weight, com, p.WORLD_FRAME, physicsClientId=cid)
+        if self._pushes:
+            for push in self._pushes:
+                com = p.getBasePositionAndOrientation(push[0], physicsClientId=cid)[0]
+                p.applyExternalForce(push[0], -1, push[1], com, p.WORLD_FRAME, physicsClientId=cid)
+                push[2] -= 1
+            self._pushes = [q for q in self._pushes if q[2] > 0]
         p.stepSimulation(physicsClientId=cid)
 
     def contacts(self, body_a: int, body_b: int = -1, link_a: int = -2) -> list[ContactPoint]:
