@@ -188,13 +188,17 @@ class SimHand:
             else:
                 s = self._gain_scale[k]
                 force[k] = s * min(c.max_flex_torque_nm, self.kp * abs(err) + c.stiction_torque_nm)
+        self.send_motors(vel, force)
+
+    def send_motors(self, velocities: list[float], forces: list[float]) -> None:
+        """The servo command itself (a separate method so a benchmark can record or replay it)."""
         p.setJointMotorControlArray(
             self.body,
             self.joints,
             p.VELOCITY_CONTROL,
-            targetVelocities=vel,
-            forces=force,
-            physicsClientId=cid,
+            targetVelocities=velocities,
+            forces=forces,
+            physicsClientId=self.world.client,
         )
 
     # -- sensing -----------------------------------------------------------------------------

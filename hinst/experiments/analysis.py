@@ -1,0 +1,101 @@
+"""Tables from benchmark results: success per object and per category, failure modes, grip
+economy. Pure pandas; the input is the tidy table of :func:`run_benchmark`."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from hinst.objects import CATEGORIES
+
+PAPER = {"hinst_success": 0.972, "fixed_success": 0.680, "hinst_time_s": (5.0, 7.0)}
+
+
+def wilson(k: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """95 % Wilson score interval of a success rate k/n."""
+    if n == 0:
+        return (float("nan"), float("nan"))
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return (float(c - h), float(c + h))
+
+
+def overall(table: pd.DataFrame) -> pd.DataFrame:
+    rows = []
+    for ctrl, g in table.groupby("controller", sort=False):
+        k, n = int(g.success.sum()), len(g)
+        lo, hi = wilson(k, n)
+        rows.append(
+            {
+                "controller": ctrl,
+                "trials": n,
+                "objects": g.object.nunique(),
+                "success": k / n,
+                "ci95_low": lo,
+                "ci95_high": hi,
+                "median_duration_s": float(g.duration_s.median()),
+                "mean_retries": float(g.retries.mean()),
+            }
+        )
+    return pd.DataFrame(rows).set_index("controller")
+
+
+def per_object(table: pd.DataFrame) -> pd.DataFrame:
+    """Success rate per object (rows) and controller (columns)."""
+    return table.pivot_table(
+        index="object", columns="controller", values="success", aggfunc="mean", sort=False
+    )
+
+
+def explode_categories(table: pd.DataFrame) -> pd.DataFrame:
+    t = table.assign(category=table.categories.fillna("").str.split(";"))
+    t = t.explode("category")
+    return t[t.category != ""]
+
+
+def per_category(table: pd.DataFrame) -> pd.DataFrame:
+    """Success per category and controller; an object counts in each of its categories."""
+    t = explode_categories(table)
+    out = t.pivot_table(index="category", columns="controller", values="success", aggfunc="mean")
+    order = [c for c in CATEGORIES if c in out.index]
+    return out.loc[order]
+
+
+def failure_modes(table: pd.DataFrame) -> pd.DataFrame:
+    """Share of trials ending in each failure mode, per controller."""
+    t = table.assign(outcome=table.failure.fillna("success"))
+    counts = t.pivot_table(
+        index="controller",
+        columns="outcome",
+        values="trial",
+        aggfunc="count",
+        fill_value=0,
+        sort=False,
+    )
+    return counts.div(counts.sum(axis=1), axis=0)
+
+
+def grip_economy(table: pd.DataFrame) -> pd.DataFrame:
+    """Peak grip normal force over the least that holds the object (m g / mu), successes only."""
+    ok = table[table.success].copy()
+    ok["grip_ratio"] = ok.peak_grip_force_n / ok.min_grip_force_n
+    return ok.groupby("controller", sort=False).grip_ratio.describe(percentiles=[0.25, 0.5, 0.75])
+
+
+def sweep_curve(table: pd.DataFrame) -> pd.DataFrame:
+    """Success against the fixed grip gain, from controllers named fixed:KP."""
+    t = table[table.controller.str.startswith("fixed:")].copy()
+    t["kp_nm_per_rad"] = t.controller.str.split(":").str[1].astype(float)
+    g = t.groupby("kp_nm_per_rad")
+    out = pd.DataFrame(
+        {
+            "success": g.success.mean(),
+            "crushed": g.failure.apply(lambda f: (f == "crushed").mean()),
+            "not_held": g.failure.apply(
+                lambda f: f.isin(["not_lifted", "slipped", "dropped"]).mean()
+            ),
+        }
+    )
+    return out.sort_index()

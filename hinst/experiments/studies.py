@@ -1,0 +1,88 @@
+"""The runs behind the pick-up figures (paper Fig. 4A, 4B, Table S1), kept resumable.
+
+Every study writes through :func:`hinst.experiments.benchmark.run_benchmark` into
+``results/benchmark/<study>-<code>/`` where ``<code>`` is a fingerprint of the library's source
+and data: re-running a notebook skips the trials already done by the same code, and a change to
+the code starts afresh instead of mixing old and new results.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+import pandas as pd
+
+from hinst import paths
+from hinst.experiments.benchmark import make_trials, run_benchmark
+from hinst.objects import load_catalog
+
+#: a quick cross-section of the catalog: every category, light and heavy, soft and hard
+QUICK_OBJECTS = (
+    "paper_cup_water",
+    "egg",
+    "can",
+    "tennis_ball",
+    "paper_box",
+    "banana",
+    "metal_ball",
+    "sponge_ball_small",
+    "milk_box",
+    "toy_dinosaur",
+    "balloon",
+    "jujube",
+)
+
+
+def code_fingerprint() -> str:
+    """Short hash of hinst/*.py and the data the runs read (catalog, thresholds)."""
+    h = hashlib.sha1()
+    root = Path(__file__).resolve().parent.parent
+    for p in sorted(root.rglob("*.py")):
+        h.update(p.read_bytes())
+    for p in (paths.CATALOG, paths.THRESHOLDS):
+        if p.exists():
+            h.update(p.read_bytes())
+    return h.hexdigest()[:10]
+
+
+def study_dir(name: str) -> Path:
+    return paths.RESULTS / "benchmark" / f"{name}-{code_fingerprint()}"
+
+
+def catalog_benchmark(
+    controllers=("hinst", "fixed"),
+    trials: int = 10,
+    seed: int = 0,
+    quick: bool = False,
+    fault: str | None = None,
+    name: str | None = None,
+    progress: bool = True,
+) -> pd.DataFrame:
+    """All 55 catalog objects (or the quick cross-section) x controllers x trials."""
+    cat = load_catalog()
+    specs = [cat[n] for n in QUICK_OBJECTS] if quick else list(cat.values())
+    trials_list = make_trials(specs, controllers, trials, seed, faults=(fault,))
+    label = name or ("catalog-quick" if quick else "catalog")
+    return run_benchmark(trials_list, study_dir(label), progress=progress)
+
+
+def generated_benchmark(
+    n_objects: int = 40,
+    controllers=("hinst", "fixed"),
+    trials: int = 5,
+    seed: int = 0,
+    progress: bool = True,
+) -> pd.DataFrame:
+    """Random new objects across the catalog's attribute ranges (generalisation)."""
+    from hinst.generate import generate_objects
+
+    specs = generate_objects(n_objects, seed=seed)
+    label = f"generated-{n_objects}-seed{seed}"
+    return run_benchmark(
+        make_trials(specs, controllers, trials, seed), study_dir(label), progress=progress
+    )
+
+
+def fixed_sweep_controllers(kps=(0.05, 0.1, 0.2, 0.3, 0.5, 0.8, 1.2)) -> list[str]:
+    return [f"fixed:{k:g}" for k in kps]
