@@ -1,8 +1,8 @@
 """The runs behind the pick-up figures (paper Fig. 4A, 4B, Table S1), kept resumable.
 
 Every study writes through :func:`hinst.experiments.benchmark.run_benchmark` into
-``results/benchmark/<study>-<code>/`` where ``<code>`` is a fingerprint of the library's source
-and data: re-running a notebook skips the trials already done by the same code, and a change to
+``results/benchmark/<study>-<code>/`` where ``<code>`` is a fingerprint of the pickup code and
+its data: re-running a notebook skips the trials already done by the same code, and a change to
 the code starts afresh instead of mixing old and new results.
 """
 
@@ -34,12 +34,36 @@ QUICK_OBJECTS = (
 )
 
 
+#: the modules a pickup's outcome depends on (the fingerprint of a study covers these only, so
+#: work elsewhere in the library does not invalidate finished benchmark trials)
+PICKUP_MODULES = (
+    "objects.py",
+    "sensor.py",
+    "cognition.py",
+    "instinct.py",
+    "controllers.py",
+    "romano.py",
+    "grasp.py",
+    "calibration.py",
+    "generate.py",
+    "sim/world.py",
+    "sim/hand.py",
+    "sim/hand_model.py",
+    "sim/bodies.py",
+    "experiments/pickup.py",
+    "experiments/benchmark.py",
+)
+
+
 def code_fingerprint() -> str:
-    """Short hash of hinst/*.py and the data the runs read (catalog, thresholds)."""
+    """Short hash of the pickup modules and the data the runs read (catalog, thresholds)."""
     h = hashlib.sha1()
     root = Path(__file__).resolve().parent.parent
-    for p in sorted(root.rglob("*.py")):
-        h.update(p.read_bytes())
+    for rel in PICKUP_MODULES:
+        p = root / rel
+        if p.exists():
+            h.update(rel.encode())
+            h.update(p.read_bytes())
     for p in (paths.CATALOG, paths.THRESHOLDS):
         if p.exists():
             h.update(p.read_bytes())
