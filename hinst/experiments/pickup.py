@@ -360,6 +360,8 @@ class PickupEpisode:
         c = self.config
         start = self.hand.position_m.copy()
         goal = np.asarray(goal, float)
+        sx, sy, sz = (float(v) for v in start)  # plain floats: this runs every physics step
+        dx, dy, dz = (float(v) for v in goal - start)
         progress = 0.0
         step = c.tick_s / duration_s
         cmd = None
@@ -370,7 +372,8 @@ class PickupEpisode:
             p1 = min(1.0, progress + step) if moving else progress
 
             def at(f, p0=p0, p1=p1):
-                return start + (goal - start) * _min_jerk(p0 + (p1 - p0) * f)
+                m = _min_jerk(p0 + (p1 - p0) * f)
+                return (sx + dx * m, sy + dy * m, sz + dz * m)
 
             if phase is Phase.CARRY and c.push_force_n > 0 and p0 < 0.5 <= p1:
                 steps = round(c.push_duration_s / self.world.config.dt_s)

@@ -152,13 +152,13 @@ class SimHand:
         self._last_contacts: list = []
 
     # -- commands ----------------------------------------------------------------------------
-    def set_mount(self, position_m: np.ndarray, orientation_xyzw: tuple[float, ...]) -> None:
-        self.position_m = np.asarray(position_m, float)
+    def set_mount(self, position_m, orientation_xyzw: tuple[float, ...]) -> None:
+        self.position_m = np.array(position_m, dtype=float)
         self.orientation = tuple(orientation_xyzw)
         p.changeConstraint(
             self.mount,
-            jointChildPivot=[float(v) for v in self.position_m],
-            jointChildFrameOrientation=list(self.orientation),
+            jointChildPivot=self.position_m.tolist(),
+            jointChildFrameOrientation=self.orientation,
             maxForce=self.config.mount_max_force_n,
             physicsClientId=self.world.client,
         )
@@ -174,20 +174,26 @@ class SimHand:
 
     def apply_servo(self) -> None:
         """Once per physics step: bounded servo torques towards the targets."""
-        cid = self.world.client
         c = self.config
-        states = p.getJointStates(self.body, self.joints, physicsClientId=cid)
+        states = p.getJointStates(self.body, self.joints, physicsClientId=self.world.client)
+        qt = self.q_target
+        gain, vmax = c.servo_speed_gain_per_s, c.max_joint_speed_rad_s
+        kp, tmax, stic = self.kp, c.max_flex_torque_nm, c.stiction_torque_nm
+        pg, pmax = c.posture_gain_nm_per_rad, c.posture_torque_nm
+        scale, posture = self._gain_scale, self._posture
         vel = [0.0] * 16
         force = [0.0] * 16
         for k in range(16):
-            err = self.q_target[k] - states[k][0]
-            v = c.servo_speed_gain_per_s * err
-            vel[k] = max(-c.max_joint_speed_rad_s, min(c.max_joint_speed_rad_s, v))
-            if self._posture[k]:
-                force[k] = min(c.posture_torque_nm, c.posture_gain_nm_per_rad * abs(err) + 0.05)
+            err = qt[k] - states[k][0]
+            v = gain * err
+            vel[k] = vmax if v > vmax else (-vmax if v < -vmax else v)
+            a = err if err >= 0.0 else -err
+            if posture[k]:
+                f = pg * a + 0.05
+                force[k] = pmax if f > pmax else f
             else:
-                s = self._gain_scale[k]
-                force[k] = s * min(c.max_flex_torque_nm, self.kp * abs(err) + c.stiction_torque_nm)
+                f = kp * a + stic
+                force[k] = scale[k] * (tmax if f > tmax else f)
         self.send_motors(vel, force)
 
     def send_motors(self, velocities: list[float], forces: list[float]) -> None:
