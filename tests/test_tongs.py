@@ -1,0 +1,286 @@
+"""Tool use with tongs (paper Fig. 5B, S6; SPEC 6): the tongs' physics, the pressure/angle
+criterion, and the three outcomes of Fig. S6 (success, tongs dropped, not released)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from hinst.experiments.tongs import (
+    ScriptedToolConfig,
+    ScriptedToolPolicy,
+    ToolLevel,
+    instinct_policy,
+    lemon,
+    run_tongs,
+)
+from hinst.tooluse import (
+    CriterionConfig,
+    PressureAngleCriterion,
+    ToolPhase,
+    fit_criterion,
+)
+
+pytestmark = pytest.mark.sim
+
+
+# -- the tongs -------------------------------------------------------------------------------
+@pytest.fixture()
+def world():
+    from hinst.sim.world import World
+
+    w = World()
+    yield w
+    w.close()
+
+
+def _steps(world, tongs, n: int, push=None) -> None:
+    for _ in range(n):
+        tongs.before_step()
+        if push is not None:
+            push()
+        world.step()
+
+
+def test_tongs_are_kitchen_tongs():
+    from hinst.sim.tools import TongsConfig
+
+    c = TongsConfig()
+    assert 0.06 <= c.mass_kg <= 0.10
+    assert c.arm_length_m == pytest.approx(0.22)
+    assert 0.08 < c.pad_gap_m(c.open_stop_opening_rad) < 0.11  # wide open for a lemon
+    assert c.pad_gap_m(c.closed_stop_opening_rad) < 0.01  # the pads (almost) meet
+    # closing the pads takes a 2-6 N squeeze 4 cm below the hinge
+    full = c.spring_torque_nm(c.closed_stop_opening_rad) / 0.04
+    assert 2.0 <= full <= 6.0
+
+
+def test_spring_opens_the_tongs_at_rest(world):
+    from hinst.sim.tools import Rack, Tongs
+
+    tongs = Tongs(world, (0.0, 0.0, 0.3), opening_rad=0.15)
+    Rack(tongs)
+    assert tongs.pad_gap_m() < 0.04
+    _steps(world, tongs, 100)
+    c = tongs.config
+    assert tongs.opening_rad() == pytest.approx(c.open_stop_opening_rad, abs=0.01)
+    assert tongs.pad_gap_m() > 0.09
+    # and it stays there (stable explicit torques)
+    _steps(world, tongs, 200)
+    assert tongs.opening_rad() == pytest.approx(c.open_stop_opening_rad, abs=0.01)
+
+
+def test_squeezing_the_arms_closes_the_tips(world):
+    import pybullet as p
+
+    from hinst.sim.tools import Rack, Tongs
+
+    tongs = Tongs(world, (0.0, 0.0, 0.3))
+    Rack(tongs)
+    gaps = {}
+    for force in (1.0, 5.0):
+        state = {"f": force}
+
+        def push(state=state):
+            # press arm "b" towards arm "a", 4 cm below the hinge, on its outer face
+            ls = p.getLinkState(tongs.body, tongs.arm_link, physicsClientId=world.client)
+            at, _ = p.multiplyTransforms(ls[4], ls[5], [-0.0105, 0, -0.04], [0, 0, 0, 1])
+            inward = np.array(p.getMatrixFromQuaternion(ls[5])).reshape(3, 3)[:, 0]
+            p.applyExternalForce(
+                tongs.body,
+                tongs.arm_link,
+                list(state["f"] * inward),
+                at,
+                p.WORLD_FRAME,
+                physicsClientId=world.client,
+            )
+
+        _steps(world, tongs, 200, push)
+        gaps[force] = tongs.pad_gap_m()
+    assert gaps[1.0] > 0.09  # below the spring's preload: still open
+    assert gaps[5.0] < 0.01  # the tips closed
+
+
+def test_every_link_of_the_tongs_falls_with_g(world):
+    from hinst.sim.tools import Rack, Tongs
+
+    tongs = Tongs(world, (0.0, 0.0, 0.5))
+    rack = Rack(tongs)
+    _steps(world, tongs, 20)
+    z0 = tongs.hinge_pose()[0][2]
+    rack.release()
+    _steps(world, tongs, 40)  # 0.2 s of free fall
+    drop = z0 - tongs.hinge_pose()[0][2]
+    assert drop == pytest.approx(0.5 * 9.81 * 0.2**2, rel=0.05)
+    assert tongs.opening_rad() == pytest.approx(tongs.config.open_stop_opening_rad, abs=0.02)
+
+
+# -- the criterion on synthetic curves ----------------------------------------------------------
+def _knee(n: int = 60, knee: int = 30, soft: float = 0.8, hard: float = 30.0):
+    """Closing at 0.01 rad/tick on a soft load, then blocked: angle stalls, pressure climbs."""
+    angle = np.empty(n)
+    pressure = np.empty(n)
+    a, p = 0.0, 2.0
+    for k in range(n):
+        if k < knee:
+            a += 0.01
+            p += soft * 0.01
+        else:
+            a += 0.0003
+            p += hard * 0.003 / 3.0  # 0.03 V/tick on a nearly still hand
+        angle[k], pressure[k] = a, p
+    return pressure, angle
+
+
+def _outputs(pressure, angle, stiff: bool = False, config: CriterionConfig | None = None):
+    crit = PressureAngleCriterion(config, stiff=stiff)
+    return [crit.update(p, a) for p, a in zip(pressure, angle, strict=True)]
+
+
+def test_criterion_reports_plus_one_at_the_knee():
+    pressure, angle = _knee()
+    out = _outputs(pressure, angle)
+    hits = [k for k, o in enumerate(out) if o != 0]
+    assert [out[k] for k in hits] == [1]
+    assert 30 <= hits[0] <= 30 + 5  # within 0.1 s of the knee
+
+
+def test_criterion_reports_minus_one_at_the_reverse():
+    # releasing: the pressure falls on a still hand, then the fingers open with the tool
+    pressure, angle = _knee()
+    out = _outputs(pressure[::-1], angle[::-1], stiff=True)
+    hits = [k for k, o in enumerate(out) if o != 0]
+    assert [out[k] for k in hits] == [-1]
+    assert 30 <= hits[0] <= 30 + 5
+
+
+def test_criterion_is_quiet_on_a_soft_load_and_on_a_still_hand():
+    n = 80
+    angle = np.linspace(0.0, 0.8, n)
+    assert set(_outputs(2.0 + 0.8 * angle, angle)) == {0}  # compliant all the way
+    rng = np.random.default_rng(0)
+    noise = 2.1 + rng.normal(0.0, 0.0004, n)  # a held tool: sensor noise only
+    assert set(_outputs(noise, np.full(n, 0.5), stiff=True)) == {0}
+    assert set(_outputs(noise, np.full(n, 0.5), stiff=False)) == {0}
+
+
+def test_criterion_config_is_checked():
+    with pytest.raises(ValueError, match="fall_v_per_rad"):
+        CriterionConfig(rise_v_per_rad=1.0, fall_v_per_rad=2.0)
+    with pytest.raises(ValueError, match="angle_floor"):
+        CriterionConfig(angle_floor_rad=0.0)
+
+
+def _synthetic_run(knee: int = 40, n: int = 100) -> pd.DataFrame:
+    """A recorded squeeze then release with the knee at ``knee`` ticks (ground truth)."""
+    p_sq, a_sq = _knee(n, knee)
+    p_rel, a_rel = p_sq[::-1], a_sq[::-1]
+    contact = np.r_[np.arange(n) >= knee, np.arange(n) < n - knee]
+    gap = np.r_[0.09 - 0.001 * np.minimum(np.arange(n), knee), np.zeros(n)]
+    gap[n:] = gap[:n][::-1]
+    return pd.DataFrame(
+        {
+            "phase": [ToolPhase.SQUEEZE.value] * n + [ToolPhase.RELEASE.value] * n,
+            "pressure_sum_v": np.r_[p_sq, p_rel],
+            "angle_sum_rad": np.r_[a_sq, a_rel],
+            "kp_nm_per_rad": np.r_[np.linspace(0.1, 1.0, n), np.linspace(1.0, 0.1, n)],
+            "closure": 1.0,
+            "tip_contact": contact,
+            "tip_gap_m": gap,
+        }
+    )
+
+
+def test_fit_puts_the_thresholds_between_soft_and_stiff():
+    fit = fit_criterion([_synthetic_run(40), _synthetic_run(50)])
+    c = fit.config
+    assert 0.8 / 1.4 < c.fall_v_per_rad <= c.rise_v_per_rad < 0.09 / 0.0043
+    assert fit.rise_samples["0"] > 0 and fit.rise_samples["1"] > 0
+    pressure, angle = _knee()
+    assert 1 in _outputs(pressure, angle, config=c)
+
+
+# -- the task ------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def instinct_run():
+    return run_tongs(instinct_policy(), lemon(), seed=0)
+
+
+def test_instinct_completes_all_three_steps_on_the_lemon(instinct_run):
+    result, _ = instinct_run
+    assert result.steps == (True, True, True)
+    assert result.failure is None and result.success
+    # firm but gentle on the tool; the squeeze and the stop of the release from the criterion
+    assert result.kp_tool_nm_per_rad < result.kp_contact_nm_per_rad
+    assert result.kp_release_nm_per_rad is not None
+
+
+def test_the_trace_shows_the_contact_inflection_before_the_lift(instinct_run):
+    _, trace = instinct_run
+    assert {"ratio_v_per_rad", "criterion", "tip_gap_m", "tip_contact", "tongs_in_hand"} <= set(
+        trace.columns
+    )
+    first_lift = trace.index[trace.phase == ToolPhase.LIFT.value][0]
+    squeeze = trace.loc[:first_lift]
+    plus = squeeze.index[(squeeze.criterion == 1) & (squeeze.phase == ToolPhase.SQUEEZE.value)]
+    assert len(plus) == 1
+    onset = squeeze.index[squeeze.tip_contact][0]  # both pads on the lemon (ground truth)
+    t = trace.t_s
+    assert 0.0 <= t[plus[0]] - t[onset] <= 0.3
+    # the ratio jumps at the knee: compliant before, stiff after
+    before = trace.ratio_v_per_rad.iloc[onset - 8 : onset - 2]
+    after = trace.ratio_v_per_rad.iloc[plus[0] : plus[0] + 5]
+    assert before.max() < after.max() / 2
+    # and on release, the separation inflection is reported close to the real separation
+    release = trace[trace.phase == ToolPhase.RELEASE.value]
+    minus = release.index[release.criterion == -1]
+    assert len(minus) == 1
+    parted = release.index[~release.tip_contact][0]
+    assert abs(t[minus[0]] - t[parted]) <= 0.2
+    assert trace.tongs_in_hand.iloc[minus[0] :].all()
+
+
+def test_scripted_opening_fully_at_release_drops_the_tongs():
+    policy = ScriptedToolPolicy(ScriptedToolConfig(release=ToolLevel(0.0, 0.08)))
+    result, trace = run_tongs(policy, lemon(), seed=0)
+    assert result.steps == (True, True, False)
+    assert result.failure == "tongs_dropped"
+    assert not trace.tongs_in_hand.iloc[-1]
+
+
+def test_scripted_never_opening_enough_does_not_release():
+    policy = ScriptedToolPolicy(ScriptedToolConfig(release=ToolLevel(1.0, 1.0)))
+    result, trace = run_tongs(policy, lemon(), seed=0)
+    assert result.steps == (True, True, False)
+    assert result.failure == "not_released"
+    assert trace.tip_contact.iloc[-1] and trace.tongs_in_hand.iloc[-1]
+
+
+def test_gripping_the_tongs_too_tightly_hinders_picking_the_object():
+    # paper: "too tight that would hinder grabbing the bread in the subsequent step"
+    policy = ScriptedToolPolicy(ScriptedToolConfig(grasp=ToolLevel(1.0, 0.5)))
+    result, trace = run_tongs(policy, lemon(), seed=0)
+    assert result.picked_tongs and not result.picked_object
+    assert result.failure == "object_not_gripped"
+    carry = trace[trace.phase == ToolPhase.CARRY.value]
+    assert carry.tip_gap_m.iloc[-1] < 2 * lemon().size_m[0]  # narrower than the lemon
+
+
+def test_same_seed_same_run():
+    a, _ = run_tongs(ScriptedToolPolicy(), lemon(), seed=3)
+    b, _ = run_tongs(ScriptedToolPolicy(), lemon(), seed=3)
+    assert a.to_dict() == b.to_dict()
+    assert math.isfinite(a.duration_s)
+
+
+@pytest.mark.slow
+def test_calibration_runs_give_the_default_thresholds():
+    from hinst.experiments.tongs import calibrate_criterion
+
+    fit = calibrate_criterion()
+    default = CriterionConfig()
+    assert fit.config.rise_v_per_rad == pytest.approx(default.rise_v_per_rad, rel=0.02)
+    assert fit.config.fall_v_per_rad == pytest.approx(default.fall_v_per_rad, rel=0.02)
