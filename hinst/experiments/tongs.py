@@ -363,6 +363,11 @@ class TongsTaskConfig:
     in_hand_distance_m: float = 0.04
     lost_distance_m: float = 0.03  # the object moved this far in the tongs: dropped
     picked_rise_m: float = 0.05
+    # where the robot puts its hand/tool differs from the ideal by these (world frame, metres):
+    # taught from a demonstration, they are the errors of the key points seen by the camera
+    grasp_error_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    object_error_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    tray_error_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
     tongs: TongsConfig | None = None  # default TongsConfig()
     tray: TrayConfig | None = None  # default TrayConfig()
     sensor: SensorConfig = SensorConfig()
@@ -560,7 +565,7 @@ class TongsEpisode:
         self.R, quat = hand_orientation(0.0, side=True)
         centre_h = np.array([c.tip_depth_m, 0.0, 0.01])
         pinch = np.array(c.rack_hinge_m) - np.array([0.0, 0.0, d])
-        self.palm_grasp = pinch - self.R @ centre_h
+        self.palm_grasp = pinch - self.R @ centre_h + np.array(c.grasp_error_m)
         start = self.palm_grasp - c.approach_distance_m * self.R[:, 0]
         q0 = self.postures.q(0.0)
         self.hand = SimHand(w, start, quat, np.array(q0))
@@ -746,9 +751,10 @@ class TongsEpisode:
         obj0 = self._object_pos()
         up = self.hand.position_m + np.array([0.0, 0.0, c.rack_clear_m])
         self._move(P.CARRY, up, c.rack_clear_s)
-        above = obj0 + np.array([0.0, 0.0, c.above_object_m]) - pads
+        aim = obj0 + np.array(c.object_error_m)  # where the robot believes the tongs go
+        above = aim + np.array([0.0, 0.0, c.above_object_m]) - pads
         self._move(P.CARRY, above, c.carry_s)
-        self._move(P.CARRY, obj0 - pads, c.lower_s)
+        self._move(P.CARRY, aim - pads, c.lower_s)
         if not self._tongs_in_hand():
             return True, False, False, "tongs_dropped"
         # (c) squeeze and lift
@@ -768,11 +774,13 @@ class TongsEpisode:
             return bool(np.linalg.norm(now - carried) > c.lost_distance_m)
 
         tray_c = self.tray_config
-        over = np.array([*c.tray_xy_m, self._object_pos()[2]]) - carried
+        tray_aim = np.array([*c.tray_xy_m, 0.0]) + np.array(c.tray_error_m)
+        over = np.array([tray_aim[0], tray_aim[1], self._object_pos()[2]]) - carried
         self._move(P.MOVE, over, c.move_s)
         place_z = tray_c.floor_top_m + self.spec.extents_m[2] / 2 + c.place_clearance_m
         if self._tongs_in_hand() and not lost():
-            self._move(P.MOVE, np.array([*c.tray_xy_m, place_z]) - carried, c.place_s)
+            place = np.array([tray_aim[0], tray_aim[1], place_z + tray_aim[2]]) - carried
+            self._move(P.MOVE, place, c.place_s)
         if not self._tongs_in_hand():
             return True, True, False, "tongs_dropped"
         if lost() or self.pad_force <= 0.0:
