@@ -1,0 +1,81 @@
+"""One-shot teaching with tongs: demonstrations, VT vs VHT, skills, practice."""
+
+from __future__ import annotations
+
+import pytest
+
+from hinst.experiments.teaching import (
+    GestureFollowerPolicy,
+    demonstrate,
+    practice,
+    practice_catalog,
+    step_rates,
+    teach,
+)
+from hinst.experiments.tongs import lemon
+from hinst.teaching.demos import DemoNoise
+from hinst.teaching.skills import load_skill, save_skill
+from hinst.tooluse import ToolPhase, ToolReading
+
+pytestmark = pytest.mark.sim
+
+
+def test_a_demonstration_yields_the_three_key_points():
+    d = demonstrate(lemon(), seed=1)
+    names = [k.name for k in d.key_points]
+    assert names == ["grasp_tool", "squeeze", "release"]
+    assert [k.relative_to for k in d.key_points] == ["tongs", "object", "tray"]
+    assert d.observed_frames > 0.8 * d.frames
+
+
+def test_demonstration_with_a_long_gap_still_teaches():
+    noise = DemoNoise(drop_spans_s=((4.0, 5.5),))
+    d = demonstrate(lemon(), seed=2, noise=noise)
+    assert d.recovered.longest_gap_frames >= 40  # reported
+    assert [k.name for k in d.key_points] == ["grasp_tool", "squeeze", "release"]
+    run = teach("VHT", seed=2, noise=noise)
+    assert run.picked_tongs
+
+
+def test_vt_follower_rules_on_a_gesture_timeline():
+    d = demonstrate(lemon(), seed=3)
+    p = GestureFollowerPolicy(d)
+    c = p.config
+
+    def tick(phase, n=1):
+        cmd = None
+        for _ in range(n):
+            cmd = p.update(ToolReading(0.0, [1.0] * 4, [0.6] * 4, [0.0] * 8, 0.0, phase))
+        return cmd
+
+    tick(ToolPhase.APPROACH, 5)
+    assert p.kp == 0.0
+    cmd = tick(ToolPhase.GRASP_TOOL, 40)  # picking: the preset picking grip
+    assert p.kp == pytest.approx(c.kp_pick_nm_per_rad) and cmd.stable
+    tick(ToolPhase.SQUEEZE, 40)  # forceful: up to the forceful grip
+    assert p.kp == pytest.approx(c.kp_forceful_nm_per_rad)
+    cmd = tick(ToolPhase.RELEASE, 200)  # relaxed: down to an open hand
+    assert p.kp == 0.0 and cmd.closure == 0.0 and cmd.released
+
+
+def test_vht_completes_the_task_and_vt_drops_the_tongs_at_release(tmp_path):
+    vht = teach("VHT", seed=0)
+    vt = teach("VT", seed=0)
+    assert (vht.picked_tongs, vht.picked_object, vht.released) == (True, True, True)
+    assert (vt.picked_tongs, vt.picked_object) == (True, True)
+    assert not vt.released and vt.failure == "tongs_dropped"
+    rates = step_rates([vht, vt])
+    assert rates.loc["VHT", "release onto tray"] == 1.0
+    # the learned skill round-trips as JSON
+    path = save_skill(vht.skill, tmp_path / "skill.json")
+    again = load_skill(path)
+    assert again == vht.skill and again.experience["touch"]
+    assert "tool_kp_nm_per_rad" in again.learned
+    # practice: the skill with the instinct on a new object
+    r = practice("VHP", again, practice_catalog()["strawberry"], seed=0)
+    assert r.picked_tongs
+
+
+def test_bad_modes_are_named():
+    with pytest.raises(ValueError, match="VT or VHT"):
+        teach("VX", 0)
