@@ -254,6 +254,47 @@ def cmd_benchmark(args) -> int:
     return 0
 
 
+def cmd_plan(args) -> int:
+    from hinst.tasks.planner import plan_cli
+
+    prefer = [p.strip() for p in args.prefer.split(",") if p.strip()] if args.prefer else None
+    interactive = not args.no_ask and sys.stdin.isatty()
+    d = plan_cli(args.command_text, prefer, interactive)
+    if args.json:
+        print(json.dumps(d, indent=1))
+        return 0 if d["ok"] else EXIT_BAD_INPUT
+    if not d["ok"]:
+        raise BadInput(d["message"])
+    print(f'plan for "{d["command"]}" (from the {d["source"]}): tasks {", ".join(d["tasks"])}')
+    for k, step in enumerate(d["steps"], 1):
+        print(f"  {k:2d}. {step}")
+    for note in d.get("notes", []):
+        print(f"  note: {note}")
+    return 0
+
+
+def cmd_serve(args) -> int:
+    from hinst.experiments.service import serve
+
+    prefer = [p.strip() for p in args.prefer.split(",") if p.strip()] if args.prefer else None
+    try:
+        result = serve(args.command_text, prefer, seed=args.seed)
+    except ValueError as e:
+        raise BadInput(str(e)) from e
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=1))
+        return 0
+    for s in result.steps:
+        mark = "ok  " if s.success else "FAIL"
+        print(f"  {mark} {s.call:40s} {s.detail}")
+    done = sum(s.success for s in result.steps)
+    print(
+        f"{done}/{len(result.steps)} subtasks succeeded; delivered to the human: "
+        f"{', '.join(result.delivered) or 'nothing'}"
+    )
+    return 0
+
+
 def cmd_track(args) -> int:
     from hinst.teaching.tracking import TrackingError, track_to_csv
 
@@ -372,6 +413,35 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", metavar="ADDRESS", help="dask scheduler, e.g. tcp://host:8786")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd_benchmark)
+
+    p = sub.add_parser(
+        "plan",
+        help="task planning: a command in plain words -> primitive calls (task graph)",
+        description="Parse the command (verbs -> tasks, nouns -> objects, plurals, synonyms and "
+        "polite phrasings), expand it through the task graph (data/task_graph.yaml) into "
+        "primitive calls with their objects and tools. A command the graph does not cover goes "
+        "to an LLM if HINST_LLM_BASE_URL is set (its answer is validated, never executed), "
+        "else to you at the prompt; an accepted answer is added to the graph.",
+    )
+    p.add_argument("command_text", metavar="COMMAND", help='e.g. "serve me breakfast"')
+    p.add_argument("--prefer", metavar="FOODS", help="food preference, e.g. cake,egg,orange")
+    p.add_argument("--json", action="store_true", help="print the plan as JSON")
+    p.add_argument("--no-ask", action="store_true", help="never ask at the prompt")
+    p.set_defaults(func=cmd_plan)
+
+    p = sub.add_parser(
+        "serve",
+        help="plan a command and carry it out in the simulated room (breakfast service)",
+        description="Plan COMMAND with the task graph (as `hinst plan`) and execute every "
+        "primitive in a simulated room (table with egg, orange, cups, medicine box; the human's "
+        "table; a mobile base with an RGB-D camera), with Hinst on every grasp. Reports each "
+        "subtask's success, judged from the simulation.",
+    )
+    p.add_argument("command_text", metavar="COMMAND", help='e.g. "serve me breakfast"')
+    p.add_argument("--prefer", metavar="FOODS", help="food preference, e.g. cake,egg,orange")
+    p.add_argument("--seed", type=int, default=0, help="seeds the sensors' noise")
+    p.add_argument("--json", action="store_true", help="print the report as JSON")
+    p.set_defaults(func=cmd_serve)
 
     p = sub.add_parser(
         "calibrate",

@@ -87,3 +87,22 @@ def test_pickup_video(tmp_path):
     cap = cv2.VideoCapture(str(video))
     ok, frame = cap.read()
     assert ok and frame.shape[2] == 3
+
+
+def test_track_cli_on_a_photo_and_bad_files(tmp_path, capsys):
+    from hinst import paths
+
+    out = tmp_path / "t.csv"
+    photo = paths.HANDS / "images" / "asl_f110_fist.jpg"
+    assert main(["track", str(photo), "--out", str(out)]) == 0
+    assert out.read_text().count("\n") >= 2  # header + one hand
+    assert main(["track", str(tmp_path / "missing.mp4"), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "missing.mp4" in err and "Traceback" not in err
+    blank = tmp_path / "blank.png"
+    import cv2
+    import numpy as np
+
+    cv2.imwrite(str(blank), np.full((240, 320, 3), 255, np.uint8))
+    assert main(["track", str(blank), "--out", str(out)]) == 2
+    assert "blank.png" in capsys.readouterr().err

@@ -256,22 +256,9 @@ class PickupEpisode:
         self.attempt = 0
         self.peak_grip = 0.0
         self.crushed = False
-        tries: list[TryRecord] = []
         try:
             self._settle()
-            while True:
-                record = self._attempt(plan)
-                tries.append(record)
-                if record.outcome == "success" or not record.perceived_failure:
-                    break
-                if record.outcome == "crushed" or self._object_off_table():
-                    break
-                if len(tries) >= c.max_tries:
-                    break
-                self.controller.retry()
-                self.attempt += 1
-                plan = self._plan()
-                self._reapproach(plan)
+            tries = self._attempts(plan)
         finally:
             if self.video:
                 self.video.close()
@@ -290,6 +277,25 @@ class PickupEpisode:
             min_grip_force_n=round(self.spec.min_grip_force_n(), 3),
             tries=tries,
         )
+
+    def _attempts(self, plan: GraspPlan, **task) -> list[TryRecord]:
+        """Attempt the task until it succeeds, fails unperceived, or the tries run out; after a
+        perceived failure the controller retries (Hinst: initial Kp and step +20 %)."""
+        tries: list[TryRecord] = []
+        while True:
+            record = self._attempt(plan, **task)
+            tries.append(record)
+            if record.outcome == "success" or not record.perceived_failure:
+                break
+            if record.outcome == "crushed" or self._object_off_table():
+                break
+            if len(tries) >= self.config.max_tries:
+                break
+            self.controller.retry()
+            self.attempt += 1
+            plan = self._plan()
+            self._reapproach(plan)
+        return tries
 
     def _plan(self) -> GraspPlan:
         c = self.config
@@ -411,7 +417,11 @@ class PickupEpisode:
         self._move(Phase.APPROACH, start + lift, c.retreat_s, gated=False)
         self._move(Phase.APPROACH, start, 0.3, gated=False)
 
-    def _attempt(self, plan: GraspPlan) -> TryRecord:
+    def _attempt(
+        self, plan: GraspPlan, carry_to: np.ndarray | None = None, during_hold=None
+    ) -> TryRecord:
+        """Approach, grasp, lift, carry (by ``carry_distance_m`` along +y, or to the palm
+        position ``carry_to``), hold (or run ``during_hold(watch)``), lower, release."""
         c = self.config
         self._plan_now = plan
         self.hand.set_opposition(sum(plan.fingers_used[:3]))
@@ -461,7 +471,10 @@ class PickupEpisode:
 
         liftoff_goal = self.hand.position_m + np.array([0.0, 0.0, c.liftoff_height_m])
         lift_goal = self.hand.position_m + np.array([0.0, 0.0, c.lift_height_m])
-        carry_goal = lift_goal + np.array([0.0, c.carry_distance_m, 0.0])
+        if carry_to is None:
+            carry_goal = lift_goal + np.array([0.0, c.carry_distance_m, 0.0])
+        else:
+            carry_goal = np.array([carry_to[0], carry_to[1], lift_goal[2]], dtype=float)
         place_goal = carry_goal - np.array([0.0, 0.0, c.lift_height_m - 0.003])
         stages = (
             (Phase.LIFT, liftoff_goal, c.liftoff_s),
@@ -472,7 +485,9 @@ class PickupEpisode:
         )
         perceived = False
         for phase, goal, dur in stages:
-            if goal is None:
+            if goal is None and during_hold is not None:
+                m = during_hold(lambda m, ph=phase: watch(m, ph))
+            elif goal is None:
                 m = self._wait(phase, dur, until=lambda m, ph=phase: watch(m, ph))
             elif phase is Phase.PLACE:
                 # lower until the touch reports touchdown (or the planned height is reached)

@@ -122,6 +122,14 @@ class World:
         mass = p.getDynamicsInfo(body, -1, physicsClientId=self.client)[0]
         self._weights.append((body, [0.0, 0.0, -mass * self.config.gravity_m_s2]))
 
+    def set_mass(self, body: int, mass_kg: float) -> None:
+        """Change a body's mass (and so the weight this world applies to it)."""
+        p.changeDynamics(body, -1, mass=float(mass_kg), physicsClientId=self.client)
+        g = self.config.gravity_m_s2
+        self._weights = [
+            (b, [0.0, 0.0, -mass_kg * g] if b == body else w) for b, w in self._weights
+        ]
+
     def push(self, body: int, force_n: tuple[float, float, float], steps: int) -> None:
         """Apply ``force_n`` (world frame) at ``body``'s centre of mass for the next ``steps``."""
         self._pushes.append([body, list(force_n), int(steps)])

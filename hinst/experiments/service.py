@@ -1,0 +1,546 @@
+"""The breakfast service in simulation (paper section 2.4, Fig. 6A; SPEC 8).
+
+A room: the table (top at z = 0) with an egg, an orange, a cup of water (the pitcher), an empty
+cup and a box of medicine; the human's table 1.3 m away; a mobile base (the stand-in for the
+paper's AGV) starting 1.6 m from the table, carrying the arm and an RGB-D camera. A plan from the
+task graph (`hinst plan`) is executed primitive by primitive, with the Hinst instinct on every
+grasp:
+
+* ``visual_locate(x)``: an RGB-D render from the base's camera; the object's pixel from the
+  segmentation (the stand-in for the paper's VLM), its position with depth, its length, width,
+  height and shape class from the point cloud (`hinst.perception`);
+* ``approach(x)``: drive the base until x is within the arm's reach (kinematic, 0.4 m/s); while
+  something is held, the drive waits whenever the grasp is not stable;
+* ``pick(x)``: the grasp planned from the located pose and size by shape class (cup-shaped from
+  the side, lumps from above), Hinst closing and lifting, retried with a firmer start if the touch
+  says it failed;
+* ``move_hand(x)`` / ``place(x, y)`` / ``hand_over(x, human)``: carry over the destination,
+  lower until touchdown, release with tactile feedback, retreat;
+* ``pour(pitcher, cup)``: tilt the held cup of water over the other; water is modelled as mass
+  moving from one to the other while the pitcher is tilted past 60 degrees with its rim over the
+  cup (spilled otherwise): the grip sees the weight change;
+* ``skill:tongs_pick(cake)`` and the tongs steps: the taught tongs skill, run with the instinct
+  in the tongs scene (rack, tongs, cake, plate; `hinst.experiments.tongs`), not in this room.
+
+Each subtask's success is judged from the simulation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from hinst.experiments.pickup import PickupConfig, PickupEpisode
+from hinst.grasp import plan_grasp
+from hinst.instinct import Phase
+from hinst.objects import ObjectSpec, load_catalog
+
+#: where the primitives' objects are in the room: (name in the task graph, catalog name, x, y)
+ROOM_ITEMS = (
+    ("egg", "egg", -0.22, -0.25),
+    ("orange", "orange", -0.22, 0.25),
+    ("pitcher", "paper_cup_water", 0.12, -0.22),
+    ("water_cup", "paper_cup_water", 0.12, -0.22),  # the same cup of water, by its other name
+    ("cup", "paper_cup_empty", 0.12, 0.06),
+    ("medicine_box", "medicine_box", 0.2, 0.3),
+)
+TONGS_STEPS = {"tongs"}  # handled inside the tongs skill's own scene
+HUMAN_PLACES = {"human", "person", "plate", "tray"}  # the human's plate is on the human's table
+
+
+@dataclass(frozen=True)
+class RoomConfig:
+    """The room's layout (metres, m/s)."""
+
+    human_table_xy_m: tuple[float, float] = (1.3, 0.0)
+    human_table_half_m: tuple[float, float, float] = (0.25, 0.4, 0.02)
+    base_start_xy_m: tuple[float, float] = (-1.6, 0.0)
+    reach_m: float = 0.6  # the arm reaches this far from the base's centre
+    base_speed_m_s: float = 0.4
+    base_carry_speed_m_s: float = 0.25  # slower while something is held
+    park_offset_m: tuple[float, float, float] = (0.3, 0.0, 0.3)  # hand, relative to the base
+    camera_offset_m: tuple[float, float, float] = (0.1, 0.0, 0.9)
+    pour_tilt_rad: float = math.radians(110)
+    pour_start_rad: float = math.radians(60)
+    pour_rate_kg_s: float = 0.06
+    pour_time_s: float = 2.5
+    pour_raise_m: float = 0.08  # lift the pitcher this much more before tilting it
+
+
+@dataclass
+class StepReport:
+    call: str
+    success: bool
+    detail: str = ""
+    t_s: float = 0.0
+
+
+@dataclass
+class ServiceResult:
+    command: str
+    steps: list[StepReport] = field(default_factory=list)
+    delivered: list[str] = field(default_factory=list)
+    traces: dict[str, object] = field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        return all(s.success for s in self.steps)
+
+    def to_dict(self) -> dict:
+        return {
+            "command": self.command,
+            "success": self.success,
+            "delivered": self.delivered,
+            "steps": [vars(s) for s in self.steps],
+        }
+
+
+class ServiceEpisode(PickupEpisode):
+    """One room, one robot, a whole plan."""
+
+    def __init__(
+        self,
+        controller,
+        seed: int = 0,
+        room: RoomConfig | None = None,
+        config: PickupConfig | None = None,
+        trace: bool = True,
+    ) -> None:
+        cat = load_catalog()
+        super().__init__(cat["egg"], controller, seed, config, trace=trace)
+        self.room = room or RoomConfig()
+        self.catalog = cat
+        self.holding: str | None = None
+        self.located: dict[str, object] = {}
+
+    # -- the room --------------------------------------------------------------------------
+    def setup(self) -> None:
+        import pybullet as p
+
+        from hinst.sensor import TactileSensor
+        from hinst.sim.bodies import build_object
+        from hinst.sim.hand import SimHand
+
+        w, r, c = self.world, self.room, self.config
+        w.reset()
+        cid = w.client
+        hx, hy, hz = r.human_table_half_m
+        shape = p.createCollisionShape(p.GEOM_BOX, halfExtents=[hx, hy, hz], physicsClientId=cid)
+        vis = p.createVisualShape(
+            p.GEOM_BOX, halfExtents=[hx, hy, hz], rgbaColor=[0.6, 0.7, 0.8, 1], physicsClientId=cid
+        )
+        self.human_table = p.createMultiBody(
+            0, shape, vis, basePosition=[*r.human_table_xy_m, -hz], physicsClientId=cid
+        )
+        self.bodies: dict[str, int] = {}
+        self.specs: dict[str, ObjectSpec] = {}
+        built: dict[tuple[float, float], int] = {}
+        for name, cat_name, x, y in ROOM_ITEMS:
+            spec = self.catalog[cat_name]
+            if (x, y) not in built:
+                built[(x, y)] = build_object(w, spec, (x, y))
+            self.bodies[name] = built[(x, y)]
+            self.specs[name] = spec
+        self.start = {n: np.array(w.pose(b)[0]) for n, b in self.bodies.items()}
+        base_vis = p.createVisualShape(
+            p.GEOM_BOX,
+            halfExtents=[0.25, 0.2, 0.15],
+            rgbaColor=[0.3, 0.3, 0.35, 1],
+            physicsClientId=cid,
+        )
+        self.base_xy = np.array(r.base_start_xy_m, dtype=float)
+        self.base = p.createMultiBody(
+            0, -1, base_vis, basePosition=[*self.base_xy, -0.2], physicsClientId=cid
+        )
+        self.sensor = TactileSensor(c.sensor, seed=int(self.rng.integers(2**31)))
+        self.controller.reset()
+        park = self._park()
+        any_plan = plan_grasp(self.specs["egg"], tuple(self.start["egg"]))
+        self._plan_now = any_plan
+        self._try_peak = 0.0
+        self.hand = SimHand(w, park, any_plan.palm_orientation_xyzw, np.array(any_plan.q_open))
+        self.obj = self.bodies["egg"]
+        self.video = None
+        self.t, self.tick, self.control_s, self.sensor_s = 0.0, 0, 0.0, 0.0
+        self.attempt, self.peak_grip, self.crushed = 0, 0.0, False
+        self._camera_target = (0.0, 0.0, 0.0)
+        self._settle()
+
+    def _park(self) -> np.ndarray:
+        return np.array([*self.base_xy, 0.0]) + np.array(self.room.park_offset_m)
+
+    def _target_xy(self, name: str) -> np.ndarray:
+        if name in HUMAN_PLACES:
+            return np.array(self.room.human_table_xy_m, dtype=float)
+        if name in self.bodies:
+            loc = self.located.get(name)
+            pos = loc.position_world_m if loc is not None else self.world.pose(self.bodies[name])[0]
+            return np.array(pos[:2], dtype=float)
+        return np.zeros(2)
+
+    # -- primitives ------------------------------------------------------------------------
+    def visual_locate(self, name: str) -> StepReport:
+        from hinst.perception import LocateError, locate_object
+        from hinst.sim.rgbd import RGBDCamera, render
+
+        if name not in self.bodies:
+            return StepReport(f"visual_locate({name})", True, "known place (not an object)")
+        cam_pos = np.array([*self.base_xy, 0.0]) + np.array(self.room.camera_offset_m)
+        cam = RGBDCamera(position_m=tuple(cam_pos), target_m=(0.0, 0.0, 0.0))
+        frame = render(self.world, cam)
+        try:
+            loc = locate_object(frame, self.bodies[name], name=name)
+        except LocateError as e:
+            return StepReport(f"visual_locate({name})", False, str(e))
+        self.located[name] = loc
+        true = np.array(self.world.pose(self.bodies[name])[0])
+        err = float(np.linalg.norm(np.array(loc.position_world_m[:2]) - true[:2]))
+        return StepReport(
+            f"visual_locate({name})",
+            err < 0.02,
+            f"{loc.shape_class}, {1000 * err:.0f} mm off, extents "
+            f"{', '.join(f'{100 * e:.1f}' for e in loc.extents_m)} cm",
+        )
+
+    def approach(self, name: str) -> StepReport:
+        """Drive near ``name``; if the held object is lost on the way, pick it up again (the
+        paper's retry: a firmer start) and drive on, up to ``max_tries`` times."""
+        rep = self._drive(name)
+        lost = rep.detail.startswith("lost ") and rep.detail.split()[1]
+        tries = 1
+        while not rep.success and lost and tries < self.config.max_tries:
+            tries += 1
+            self.controller.retry()
+            self.visual_locate(lost)
+            self._drive(lost)
+            again = self.pick(lost, reset=False)
+            if not again.success:
+                break
+            rep = self._drive(name)
+        if tries > 1:
+            rep.detail += f" (picked up again, {tries} tries)"
+        return rep
+
+    def _drive(self, name: str) -> StepReport:
+        r, c = self.room, self.config
+        goal = self._target_xy(name)
+        d = goal - self.base_xy
+        dist = float(np.linalg.norm(d))
+        stop = max(0.0, dist - 0.8 * r.reach_m)
+        if stop <= 1e-3:
+            return StepReport(f"approach({name})", True, "already within reach")
+        end = self.base_xy + d / dist * stop
+        holding = self.holding is not None
+        phase = Phase.CARRY if holding else Phase.APPROACH
+        hand_rel = self.hand.position_m - np.array([*self.base_xy, 0.0])
+        start = self.base_xy.copy()
+        duration = stop / (r.base_carry_speed_m_s if holding else r.base_speed_m_s)
+        ticks = max(1, round(duration / c.tick_s))
+        import pybullet as p
+
+        k = 0
+        waited = 0
+        cmd = None
+        while k < ticks and waited < round(c.max_wait_s / c.tick_s):
+            moving = not holding or cmd is None or cmd.stable
+            if moving:
+                k += 1
+            else:
+                waited += 1
+            s = k / ticks
+            self.base_xy = start + (end - start) * (s * s * (3 - 2 * s))
+            p.resetBasePositionAndOrientation(
+                self.base, [*self.base_xy, -0.2], [0, 0, 0, 1], physicsClientId=self.world.client
+            )
+            hand = np.array([*self.base_xy, 0.0]) + hand_rel
+            cmd = self._step_tick(phase, lambda f, h=hand: h)
+            if holding and cmd.failed:
+                lost = self.holding
+                self._let_go()
+                return StepReport(f"approach({name})", False, f"lost {lost} on the way")
+        ok = not holding or self._held(self.holding)
+        return StepReport(f"approach({name})", ok, f"drove {stop:.2f} m")
+
+    def _let_go(self) -> None:
+        """The object is gone: open the hand, rise, forget it."""
+        self._wait(Phase.RETREAT, 0.2)
+        self._move(Phase.RETREAT, self.hand.position_m + np.array([0, 0, 0.1]), 0.4, gated=False)
+        self.controller.reset()
+        self.holding = None
+
+    def _held(self, name: str) -> bool:
+        return self._last_grip > 0.0 and self.world.pose(self.bodies[name])[0][2] > 0.03
+
+    def pick(self, name: str, reset: bool = True) -> StepReport:
+        if name in TONGS_STEPS:
+            return StepReport(f"pick({name})", True, "part of the tongs skill (tongs scene)")
+        c = self.config
+        spec, body = self.specs[name], self.bodies[name]
+        self.obj = body
+        self.spec = spec
+        loc = self.located.get(name)
+        pos = np.array(self.world.pose(body)[0]) if loc is None else np.array(loc.position_world_m)
+        import pybullet as p
+
+        yaw = p.getEulerFromQuaternion(self.world.pose(body)[1])[2]
+        if reset:
+            self.controller.reset()
+        for attempt in range(c.max_tries):
+            plan = plan_grasp(spec, (pos[0], pos[1], self.world.pose(body)[0][2]), yaw, c.grasp)
+            self._plan_now = plan
+            self.hand.set_opposition(sum(plan.fingers_used[:3]))
+            start = plan.palm_backed_off(c.grasp.approach_height_m)
+            up = np.array([0.0, 0.0, 0.08])
+            self._move(Phase.APPROACH, self.hand.position_m + up, 0.4, gated=False)
+            self._turn(plan.palm_orientation_xyzw, 0.5)  # the wrist turns for this grasp
+            self._move(Phase.APPROACH, start + up, 0.8, gated=False)
+            self._move(Phase.APPROACH, start, 0.3, gated=False)
+            self._move(Phase.APPROACH, plan.palm_position_m, c.approach_s, gated=False)
+            cmd = self._wait(Phase.GRASP, c.grasp_timeout_s, until=lambda m: m.stable or m.failed)
+            if cmd.stable:
+                self._wait(Phase.GRASP, c.settle_after_grasp_s)
+                z0 = self.world.pose(body)[0][2]
+                lift = self.hand.position_m + np.array([0.0, 0.0, c.lift_height_m])
+                self._move(
+                    Phase.LIFT,
+                    self.hand.position_m + np.array([0, 0, c.liftoff_height_m]),
+                    c.liftoff_s,
+                    until=lambda m: m.failed,
+                )
+                m = self._move(Phase.LIFT, lift, c.lift_s, until=lambda m: m.failed)
+                rise = self.world.pose(body)[0][2] - z0
+                if not m.failed and rise > c.held_lift_m:
+                    self.holding = name
+                    return StepReport(
+                        f"pick({name})",
+                        not self.crushed,
+                        f"{plan.shape_class} grasp, lifted {100 * rise:.1f} cm"
+                        + (", CRUSHED" if self.crushed else "")
+                        + (f", retries {attempt}" if attempt else ""),
+                    )
+            self._wait(Phase.RETREAT, 0.2)
+            self._move(
+                Phase.RETREAT, self.hand.position_m + np.array([0, 0, 0.1]), 0.5, gated=False
+            )
+            self.controller.retry()
+            pos = np.array(self.world.pose(body)[0])
+        return StepReport(f"pick({name})", False, f"no stable lift in {c.max_tries} tries")
+
+    def _turn(self, quat, duration_s: float) -> None:
+        """Rotate the hand (in the air, fingers open) to ``quat`` along a slerp."""
+        import pybullet as p
+
+        q0 = self.hand.orientation
+        n = max(1, round(duration_s / self.config.tick_s))
+        here = self.hand.position_m.copy()
+        for k in range(1, n + 1):
+            self.hand.orientation = tuple(p.getQuaternionSlerp(q0, quat, k / n))
+            self._step_tick(Phase.APPROACH, lambda f: here)
+
+    def move_hand(self, name: str) -> StepReport:
+        if self.holding is None:
+            return StepReport(f"move_hand({name})", True, "nothing held (the tongs scene, or lost)")
+        goal_xy = self._slot(name)
+        off = self.hand.position_m - np.array(self.world.pose(self.bodies[self.holding])[0])
+        goal = np.array([goal_xy[0] + off[0], goal_xy[1] + off[1], self.hand.position_m[2]])
+        m = self._move(Phase.CARRY, goal, 1.5, until=lambda m: m.failed)
+        return StepReport(f"move_hand({name})", not m.failed and self._held(self.holding))
+
+    def _slot(self, name: str) -> np.ndarray:
+        """Where a delivered object goes: its own spot on the human's table."""
+        if name in HUMAN_PLACES:
+            k = len(self.delivered)
+            x, y = self.room.human_table_xy_m
+            return np.array([x - 0.08, y - 0.24 + 0.16 * (k % 4)])
+        return self._target_xy(name)
+
+    def place(self, name: str, target: str) -> StepReport:
+        if name in TONGS_STEPS or name == getattr(self, "tongs_object", None):
+            return StepReport(
+                f"place({name}, {target})", True, "part of the tongs skill (tongs scene)"
+            )
+        if self.holding != name:
+            return StepReport(f"place({name}, {target})", False, f"not holding {name}")
+        c = self.config
+        body = self.bodies[name]
+        if target in ("table",):
+            dest = self.start[name][:2]
+            self.move_to_xy(dest)
+        down = self.hand.position_m - np.array([0.0, 0.0, c.lift_height_m - 0.003])
+        self._move(Phase.PLACE, down, c.place_s, gated=False, until=lambda m: m.touchdown)
+        self._wait(Phase.RELEASE, c.release_timeout_s, until=lambda m: m.released)
+        self._wait(Phase.RETREAT, 0.2)
+        self._move(Phase.RETREAT, self.hand.position_m + np.array([0, 0, 0.1]), 0.5, gated=False)
+        self.controller.reset()
+        self.holding = None
+        pos = np.array(self.world.pose(body)[0])
+        on_human = self._on_human_table(pos)
+        ok = on_human if target in HUMAN_PLACES else pos[2] < 0.2
+        if ok and target in HUMAN_PLACES:
+            self.delivered.append(name)
+        return StepReport(
+            f"place({name}, {target})",
+            bool(ok),
+            "on the human's table" if on_human else f"at z {pos[2]:.2f} m",
+        )
+
+    def move_to_xy(self, dest_xy: np.ndarray) -> None:
+        off = self.hand.position_m - np.array(self.world.pose(self.bodies[self.holding])[0])
+        goal = np.array([dest_xy[0] + off[0], dest_xy[1] + off[1], self.hand.position_m[2]])
+        self._move(Phase.CARRY, goal, 1.2, until=lambda m: m.failed)
+
+    def hand_over(self, name: str, person: str) -> StepReport:
+        return self.place(name, person)
+
+    def _on_human_table(self, pos) -> bool:
+        hx, hy, _ = self.room.human_table_half_m
+        cx, cy = self.room.human_table_xy_m
+        return abs(pos[0] - cx) < hx and abs(pos[1] - cy) < hy and -0.01 < pos[2] < 0.15
+
+    def pour(self, source: str, target: str) -> StepReport:
+        import pybullet as p
+
+        from hinst.grasp import matrix_to_quaternion
+
+        r, c = self.room, self.config
+        if self.holding != source:
+            return StepReport(f"pour({source}, {target})", False, f"not holding {source}")
+        src, dst = self.bodies[source], self.bodies[target]
+        cup_xy = np.array(self.world.pose(dst)[0][:2])
+        R0 = np.array(p.getMatrixFromQuaternion(self.hand.orientation)).reshape(3, 3)
+        # tilt about the palm normal: the cup turns with the fingers and thumb (the squeeze axis
+        # stays across it) and its mouth swings along the squeeze axis, towards the cup
+        axis = R0[:, 0]
+        towards = R0[:, 2][:2] / np.linalg.norm(R0[:, 2][:2])
+        self.move_to_xy(cup_xy - 0.09 * towards)
+        self._move(
+            Phase.CARRY,
+            self.hand.position_m + np.array([0.0, 0.0, r.pour_raise_m]),
+            0.6,
+            until=lambda m: m.failed,
+        )
+        water = self.specs[source].mass_kg - 0.010  # the paper cup itself weighs 10 g
+        m_src = self.specs[source].mass_kg
+        m_dst = self.specs[target].mass_kg
+        poured = spilled = 0.0
+        ticks = round(r.pour_time_s / c.tick_s)
+        for k in range(ticks):
+            f = min(1.0, 2.0 * k / ticks) if k < ticks / 2 else max(0.0, 2.0 - 2.0 * k / ticks)
+            ang = r.pour_tilt_rad * (f * f * (3 - 2 * f))
+            ca, sa = math.cos(ang), math.sin(ang)
+            x, y, z = axis
+            C = 1 - ca
+            Rx = np.array(
+                [
+                    [ca + x * x * C, x * y * C - z * sa, x * z * C + y * sa],
+                    [y * x * C + z * sa, ca + y * y * C, y * z * C - x * sa],
+                    [z * x * C - y * sa, z * y * C + x * sa, ca + z * z * C],
+                ]
+            )
+            self.hand.orientation = matrix_to_quaternion(Rx @ R0)
+            # keep the pitcher's mouth over the cup (the camera watches it): shift the hand
+            mouth = self._mouth(src)
+            shift = np.zeros(3)
+            shift[:2] = 0.15 * (cup_xy - mouth[:2])
+            cmd = self._step_tick(Phase.HOLD, lambda s, h=self.hand.position_m + shift: h)
+            if cmd.failed:
+                break
+            if ang > r.pour_start_rad and water > 0:
+                dm = min(water, r.pour_rate_kg_s * c.tick_s)
+                water -= dm
+                mouth = self._mouth(src)
+                over = np.linalg.norm(mouth[:2] - cup_xy) < self.specs[target].size_m[0]
+                if over:
+                    poured += dm
+                    m_dst += dm
+                    self.world.set_mass(dst, m_dst)
+                else:
+                    spilled += dm
+                m_src -= dm
+                self.world.set_mass(src, m_src)
+        ok = self._held(source) and poured > 0.6 * (self.specs[source].mass_kg - 0.010)
+        return StepReport(
+            f"pour({source}, {target})",
+            bool(ok),
+            f"poured {1000 * poured:.0f} g, spilled {1000 * spilled:.0f} g",
+        )
+
+    def _mouth(self, body: int) -> np.ndarray:
+        """The open top of a standing cup (its body z axis points out of the opening)."""
+        import pybullet as p
+
+        pos, orn = self.world.pose(body)
+        R = np.array(p.getMatrixFromQuaternion(orn)).reshape(3, 3)
+        name = next(n for n, b in self.bodies.items() if b == body)
+        return np.array(pos) + R[:, 2] * self.specs[name].size_m[1] / 2
+
+    def tongs_skill(self, obj: str) -> StepReport:
+        """The taught tongs skill on ``obj`` (the cake) in the tongs scene, with the instinct."""
+        from hinst.experiments.teaching import practice_catalog
+        from hinst.experiments.tongs import instinct_policy, run_tongs
+
+        spec = practice_catalog()[obj] if obj in practice_catalog() else self.catalog[obj]
+        result, trace = run_tongs(instinct_policy(), spec, seed=self.seed)
+        self.tongs_trace = trace
+        self.tongs_object = obj
+        ok = result.success
+        if ok:
+            self.delivered.append(obj)
+        return StepReport(
+            f"skill:tongs_pick({obj})",
+            ok,
+            "tongs picked, cake picked and put on the plate" if ok else f"{result.failure}",
+        )
+
+    # -- a whole plan ----------------------------------------------------------------------
+    def execute(self, plan_json: dict) -> ServiceResult:
+        self.delivered: list[str] = []
+        self.setup()
+        out = ServiceResult(plan_json.get("command", ""))
+        for call in plan_json["calls"]:
+            name, obj, target = call["name"], call.get("object"), call.get("target")
+            t0 = self.t
+            if name == "visual_locate":
+                rep = self.visual_locate(obj)
+            elif name == "approach":
+                rep = self.approach(target or obj)
+            elif name == "pick":
+                rep = self.pick(obj)
+            elif name == "move_hand":
+                rep = self.move_hand(target)
+            elif name in ("place", "hand_over"):
+                rep = self.place(obj, target)
+            elif name == "pour":
+                rep = self.pour(obj, target)
+            elif name.startswith("skill:"):
+                rep = self.tongs_skill(obj)
+            elif name == "ask_human":
+                rep = StepReport("ask_human", True, call.get("text") or "")
+            else:
+                rep = StepReport(name, False, "no such primitive in the simulation")
+            rep.t_s = round(self.t - t0, 2)
+            out.steps.append(rep)
+        out.delivered = list(self.delivered)
+        if self.trace is not None:
+            out.traces["room"] = self.trace.to_frame()
+        if getattr(self, "tongs_trace", None) is not None:
+            out.traces["tongs"] = self.tongs_trace
+        return out
+
+
+def serve(command: str, prefer: list[str] | None = None, seed: int = 0) -> ServiceResult:
+    """Plan ``command`` with the task graph and carry it out in the simulated room."""
+    from hinst.calibration import load_thresholds
+    from hinst.instinct import HinstController
+    from hinst.tasks.planner import plan_cli
+
+    plan = plan_cli(command, prefer, interactive=False)
+    if not plan["ok"]:
+        raise ValueError(plan["message"])
+    ep = ServiceEpisode(HinstController(load_thresholds()), seed=seed)
+    try:
+        return ep.execute(plan)
+    finally:
+        ep.world.close()
