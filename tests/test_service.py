@@ -1,0 +1,46 @@
+"""Task planning on the command line, and the breakfast service in the simulated room."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from hinst.cli import main
+
+
+def test_plan_cli_json_and_help_when_not_understood(capsys):
+    assert main(["plan", "serve me breakfast", "--prefer", "cake,egg", "--json", "--no-ask"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["ok"] and d["tasks"] == ["serve_breakfast"]
+    assert "skill:tongs_pick(cake, tool=tongs)" in d["steps"]
+    assert main(["plan", "sing a song", "--no-ask"]) == 2
+    err = capsys.readouterr().err
+    assert "sing" in err and "Known tasks" in err
+
+
+@pytest.mark.sim
+def test_medicine_is_delivered_and_water_poured():
+    from hinst.experiments.service import serve
+
+    r = serve("hand me my pills")
+    assert r.success and r.delivered == ["medicine_box"]
+    r = serve("pour me a glass of water")
+    pour = next(s for s in r.steps if s.call.startswith("pour"))
+    assert pour.success, pour.detail
+
+
+@pytest.mark.sim
+def test_serve_cli_reports_every_subtask():
+    out = subprocess.run(
+        [sys.executable, "-m", "hinst.cli", "serve", "hand me my pills", "--json"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    assert [s["call"] for s in d["steps"]][0] == "visual_locate(medicine_box)"
+    assert all("success" in s for s in d["steps"])
