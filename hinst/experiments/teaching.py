@@ -392,6 +392,22 @@ def locating_errors(spec: ObjectSpec, scene: Scene | None = None) -> dict[str, n
     return out
 
 
+def _record(mode, spec, seed, result, errors, frames=0, observed=0, skill=None) -> TeachingRun:
+    return TeachingRun(
+        mode,
+        spec.name,
+        seed,
+        result.picked_tongs,
+        result.picked_object,
+        result.released,
+        result.failure,
+        frames,
+        observed,
+        {k: round(1000 * float(np.linalg.norm(v)), 1) for k, v in errors.items()},
+        skill,
+    )
+
+
 def _task_with_errors(errors: dict[str, np.ndarray], base: TongsTaskConfig) -> TongsTaskConfig:
     z = np.zeros(3)
     return replace(
@@ -441,18 +457,8 @@ def teach(
         },
         notes=f"taught on {spec.name}, demonstration seed {seed}",
     )
-    return TeachingRun(
-        mode,
-        spec.name,
-        seed,
-        result.picked_tongs,
-        result.picked_object,
-        result.released,
-        result.failure,
-        demo.frames,
-        demo.observed_frames,
-        {k: round(1000 * float(np.linalg.norm(v)), 1) for k, v in demo.errors_m.items()},
-        skill,
+    return _record(
+        mode, spec, seed, result, demo.errors_m, demo.frames, demo.observed_frames, skill
     )
 
 
@@ -493,18 +499,7 @@ def practice(
         cfg = InstinctToolConfig()
         policy = instinct_policy(config=cfg)
     result, _ = run_tongs(policy, spec, seed=seed, config=task)
-    return TeachingRun(
-        mode,
-        spec.name,
-        seed,
-        result.picked_tongs,
-        result.picked_object,
-        result.released,
-        result.failure,
-        0,
-        0,
-        {k: round(1000 * float(np.linalg.norm(v)), 1) for k, v in errors.items()},
-    )
+    return _record(mode, spec, seed, result, errors)
 
 
 def step_rates(runs: list[TeachingRun]) -> pd.DataFrame:
