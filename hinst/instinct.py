@@ -24,7 +24,7 @@ Rules (paper):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from enum import Enum, IntEnum
 from typing import NamedTuple
 
@@ -221,6 +221,3 @@ class HinstController:
             vote=v,
             changes=tuple(changes),
         )
-
-    def with_config(self, **changes: float) -> HinstController:
-        return HinstController(self.thresholds, replace(self.config, **changes))
