@@ -35,6 +35,7 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from hinst.experiments.ticks import TickLoop
 from hinst.grasp import GraspConfig, GraspPlan, plan_grasp
 from hinst.instinct import GripCommand, Phase, TactileReading
 from hinst.objects import ObjectSpec
@@ -197,7 +198,7 @@ class _Video:
         self.writer.release()
 
 
-class PickupEpisode:
+class PickupEpisode(TickLoop):
     """Runs one pickup of ``spec`` with ``controller``; seeded start pose and sensor noise."""
 
     def __init__(
@@ -390,14 +391,6 @@ class PickupEpisode:
                 return cmd
             if progress >= 1.0:
                 return cmd
-        return cmd
-
-    def _wait(self, phase: Phase, duration_s: float, until=None) -> GripCommand:
-        cmd = None
-        for _ in range(max(1, round(duration_s / self.config.tick_s))):
-            cmd = self._step_tick(phase)
-            if until is not None and until(cmd):
-                break
         return cmd
 
     # -- one attempt -------------------------------------------------------------------------

@@ -46,6 +46,7 @@ import numpy as np
 import pandas as pd
 
 from hinst.cognition import Thresholds
+from hinst.experiments.ticks import TickLoop
 from hinst.instinct import (
     GraspState,
     GripCommand,
@@ -503,7 +504,7 @@ def tool_postures(
     )
 
 
-class TongsEpisode:
+class TongsEpisode(TickLoop):
     """One run of the tongs task with ``policy`` on ``spec`` (default: the lemon)."""
 
     def __init__(
@@ -651,14 +652,6 @@ class TongsEpisode:
                 return start + (goal - start) * _min_jerk(p0 + (p1 - p0) * f)
 
             cmd = self._step_tick(phase, at)
-            if until is not None and until(cmd):
-                break
-        return cmd
-
-    def _wait(self, phase: ToolPhase, duration_s: float, until=None) -> GripCommand:
-        cmd = None
-        for _ in range(max(1, round(duration_s / self.config.tick_s))):
-            cmd = self._step_tick(phase)
             if until is not None and until(cmd):
                 break
         return cmd
