@@ -17,9 +17,7 @@ opposing fingers' gains, so that it balances them.
 
 from __future__ import annotations
 
-import hashlib
 import math
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -27,6 +25,7 @@ import numpy as np
 import pybullet as p
 
 from hinst.sim.hand_model import HandGeometry, urdf_text
+from hinst.sim.urdf import cached_urdf
 from hinst.sim.world import ContactPoint, World
 
 # contact-tuple fields read on the hot path (names from ContactPoint)
@@ -55,14 +54,7 @@ _POSTURE = (True, False, False, False, True, True, False, False)  # finger patte
 
 
 def _urdf_path(geometry: HandGeometry) -> Path:
-    text = urdf_text(geometry)
-    digest = hashlib.sha1(text.encode()).hexdigest()[:12]
-    path = Path(tempfile.gettempdir()) / f"hinst_hand_{digest}.urdf"
-    if not path.exists():
-        tmp = path.with_suffix(f".{np.random.default_rng().integers(1 << 30)}.tmp")
-        tmp.write_text(text)
-        tmp.replace(path)
-    return path
+    return cached_urdf(urdf_text(geometry), "hinst_hand")
 
 
 @dataclass

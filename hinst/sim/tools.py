@@ -27,15 +27,13 @@ tongs hangs in). :meth:`Rack.release` removes the constraint once the hand holds
 
 from __future__ import annotations
 
-import hashlib
 import math
-import tempfile
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 import pybullet as p
 
+from hinst.sim.urdf import cached_urdf
 from hinst.sim.world import World
 
 
@@ -281,16 +279,6 @@ def tongs_urdf_text(config: TongsConfig | None = None) -> str:
     return "\n".join(out)
 
 
-def _urdf_path(text: str, stem: str) -> Path:
-    digest = hashlib.sha1(text.encode()).hexdigest()[:12]
-    path = Path(tempfile.gettempdir()) / f"{stem}_{digest}.urdf"
-    if not path.exists():
-        tmp = path.with_suffix(f".{np.random.default_rng().integers(1 << 30)}.tmp")
-        tmp.write_text(text)
-        tmp.replace(path)
-    return path
-
-
 class Tongs:
     """The tongs in a world: spring, per-link weight, opening, pad contacts.
 
@@ -312,7 +300,7 @@ class Tongs:
         self.config = c = config or TongsConfig()
         cid = world.client
         self.body = p.loadURDF(
-            str(_urdf_path(tongs_urdf_text(c), "hinst_tongs")),
+            str(cached_urdf(tongs_urdf_text(c), "hinst_tongs")),
             basePosition=[float(v) for v in hinge_position_m],
             baseOrientation=list(orientation_xyzw),
             flags=p.URDF_USE_INERTIA_FROM_FILE

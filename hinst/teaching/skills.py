@@ -125,13 +125,18 @@ def extract_key_points(
     return tuple(out)
 
 
-def save_skill(skill: Skill, path: str | Path) -> Path:
+def _write_json(data: dict, path: str | Path) -> Path:
+    """Write ``data`` as JSON atomically (temp file + rename): never half-written."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(skill.to_json(), indent=1))
+    tmp.write_text(json.dumps(data, indent=1))
     os.replace(tmp, path)
     return path
+
+
+def save_skill(skill: Skill, path: str | Path) -> Path:
+    return _write_json(skill.to_json(), path)
 
 
 def load_skill(path: str | Path) -> Skill:
@@ -166,12 +171,7 @@ class ActionLibrary:
         }
 
     def save(self, path: str | Path) -> Path:
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(json.dumps(self.to_json(), indent=1))
-        os.replace(tmp, path)
-        return path
+        return _write_json(self.to_json(), path)
 
     @classmethod
     def load(cls, path: str | Path) -> ActionLibrary:
