@@ -329,9 +329,21 @@ def cmd_serve(args) -> int:
 
     prefer = [p.strip() for p in args.prefer.split(",") if p.strip()] if args.prefer else None
     interactive = prefer is None and sys.stdin.isatty()
+    skill = None
+    if args.skill:
+        from hinst.teaching.skills import load_skill
+
+        try:
+            skill = load_skill(args.skill)
+        except (OSError, ValueError) as e:
+            raise BadInput(f"hinst serve --skill {args.skill}: {e}") from e
     try:
         result = serve(
-            args.command_text, prefer, seed=args.seed, ask=_ask_stdin if interactive else None
+            args.command_text,
+            prefer,
+            seed=args.seed,
+            ask=_ask_stdin if interactive else None,
+            skill=skill,
         )
     except ValueError as e:
         raise BadInput(str(e)) from e
@@ -598,14 +610,21 @@ def build_parser() -> argparse.ArgumentParser:
         help="plan a command and carry it out in the simulated room (breakfast service)",
         description="Plan COMMAND with the task graph (as `hinst plan`) and execute every "
         "primitive in a simulated room (table with egg, orange, cups, medicine box; the human's "
-        "table; a mobile base with an RGB-D camera), with Hinst on every grasp. Reports each "
-        "subtask's success, judged from the simulation; a step the room does not simulate (the "
-        "tongs and the cake are not in it yet) is marked not simulated and is never a success. "
-        "Without --prefer, on a terminal, it asks for the food preference.",
+        "table; the tongs on a holder and the cake on a plate; a mobile base with an RGB-D "
+        "camera), with Hinst on every grasp and the taught tongs skill for the cake. Every "
+        "primitive is simulated and judged from the simulation; a step the room cannot run (an "
+        "object it does not hold, a question to a human) is marked not simulated and is never "
+        "a success. Without --prefer, on a terminal, it asks for the food preference.",
     )
     p.add_argument("command_text", metavar="COMMAND", help='e.g. "serve me breakfast"')
     p.add_argument("--prefer", metavar="FOODS", help="food preference, e.g. cake,egg,orange")
     p.add_argument("--seed", type=int, default=0, help="seeds the sensors' noise")
+    p.add_argument(
+        "--skill",
+        metavar="SKILL.json",
+        help="the tongs skill (from hinst teach); default: taught by VHT from synthetic "
+        "demonstration 0",
+    )
     p.add_argument("--json", action="store_true", help="print the report as JSON")
     p.set_defaults(func=cmd_serve)
 

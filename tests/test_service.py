@@ -55,12 +55,13 @@ def test_a_step_the_room_does_not_simulate_is_never_ok_nor_what_follows_a_loss()
 
     ep = ServiceEpisode(make_controller("hinst"), seed=0, trace=False)
     plan = {
-        "command": "tongs, then carry nothing",
+        "command": "a spoon, then carry nothing",
         "calls": [
-            {"name": "visual_locate", "object": "tongs"},
-            {"name": "pick", "object": "tongs"},
+            {"name": "visual_locate", "object": "spoon"},
+            {"name": "pick", "object": "spoon"},
             {"name": "move_hand", "target": "human"},
-            {"name": "place", "object": "cake", "target": "plate"},
+            {"name": "ask_human", "text": "Which cup?"},
+            {"name": "skill:tongs_pick", "object": "cake", "tool": "tongs"},
             {"name": "visual_locate", "object": "human"},
         ],
     }
@@ -70,11 +71,35 @@ def test_a_step_the_room_does_not_simulate_is_never_ok_nor_what_follows_a_loss()
         ep.world.close()
     d = r.to_dict()
     ok = [(s["call"], s["ok"], s["simulated"]) for s in d["steps"]]
-    assert ok[:4] == [
-        ("visual_locate(tongs)", False, False),
-        ("pick(tongs)", False, False),
+    assert ok[:5] == [
+        ("visual_locate(spoon)", False, False),  # there is no spoon in the room
+        ("pick(spoon)", False, False),
         ("move_hand(human)", False, True),  # nothing is held: it cannot have been carried
-        ("place(cake, plate)", False, False),
+        ("ask_human", False, False),  # no human in the room to answer
+        ("skill:tongs_pick(cake)", False, True),  # the tongs were never picked
     ]
-    assert ok[4] == ("visual_locate(human)", True, True)  # the human's table is in the room
-    assert not d["success"] and d["delivered"] == [] and d["simulated_steps"] == 2
+    assert ok[5] == ("visual_locate(human)", True, True)  # the human's table is in the room
+    assert not d["success"] and d["delivered"] == [] and d["simulated_steps"] == 3
+
+
+@pytest.mark.sim
+def test_the_breakfast_with_cake_is_simulated_step_by_step_in_the_room():
+    from hinst.experiments.service import serve
+
+    r = serve("serve me breakfast", ["cake"], seed=2)
+    d = r.to_dict()
+    calls = [s["call"] for s in d["steps"]]
+    assert calls[:3] == ["visual_locate(tongs)", "approach(tongs)", "pick(tongs)"]
+    assert "skill:tongs_pick(cake)" in calls and "place(cake, plate)" in calls
+    assert d["simulated_steps"] == len(d["steps"])  # no stubs: every primitive ran
+    by_call = {s["call"]: s for s in d["steps"]}
+    # the taught skill ran in this room: its trace is the room's tongs episode
+    tongs = r.traces["tongs"]
+    assert {"squeeze", "lift"} <= set(tongs.phase)
+    # nothing is delivered unless the cake was released onto the plate, and a step after a
+    # failed one that needs it fails too
+    assert ("cake" in d["delivered"]) == by_call["place(cake, plate)"]["ok"]
+    if not by_call["pick(tongs)"]["ok"]:
+        assert not by_call["skill:tongs_pick(cake)"]["ok"]
+    if not by_call["skill:tongs_pick(cake)"]["ok"]:
+        assert not by_call["move_hand(human)"]["ok"] and not d["delivered"]

@@ -19,14 +19,22 @@ grasp:
 * ``pour(pitcher, cup)``: tilt the held cup of water over the other; water is modelled as mass
   moving from one to the other while the pitcher is tilted past 60 degrees with its rim over the
   cup (spilled otherwise): the grip sees the weight change;
-* ``skill:tongs_pick(cake)`` and the tongs steps: the tongs and the cake are **not in this room**
-  yet. The tongs skill is run in the tongs scene (rack, tongs, cake, plate;
-  `hinst.experiments.tongs`) and its outcome reported, but a step that is not simulated in the
-  room (locating, approaching or picking the tongs or the cake, the skill, placing the cake) is
-  reported with ``simulated: false`` and is never ok, and the cake is never delivered.
+* the tongs hang on a holder on the robot's table and the cake lies on a plate beside them; the
+  human's plate is on the human's table. ``pick(tongs)`` plans the tongs' grasp for the hinge
+  it located (the top of the tongs' points) and takes them with the taught skill's policy
+  (:func:`hinst.experiments.teaching.skill_policy`: VHP, with the tool-use experience the
+  skill file holds); ``skill:tongs_pick(cake)`` lowers the tongs round the located cake,
+  squeezes through them and lifts; the base carries both; ``place(cake, plate)`` releases the
+  cake onto the located plate and keeps the tongs; ``place(tongs, table)`` lowers them onto the
+  human's table and opens the hand. The steps are those of :class:`hinst.experiments.tongs.
+  TongsEpisode`, run in this room's world with its hand.
 
-Each subtask's success is judged from the simulation. A step that needs an object the hand has
-lost fails (``move_hand`` with nothing held is not ok).
+The robot acts on what it perceives: the located positions and sizes, its own joint readings
+and where its hand is. Where an object sits in the hand is where the robot grasped it relative
+to where it saw it; the pitcher's mouth is followed from the hand's pose. Each subtask's success
+is judged from the simulation (the ground truth). A step that needs an object the hand has lost
+fails (``move_hand`` with nothing held is not ok); ``ask_human`` has no human to answer in the
+room, so it is reported as not simulated (never ok).
 """
 
 from __future__ import annotations
@@ -40,8 +48,9 @@ from hinst.experiments.episode import ObjectWatch
 from hinst.experiments.pickup import PickupConfig, PickupEpisode
 from hinst.geometry import axis_angle_matrix, matrix_from_quaternion, matrix_to_quaternion
 from hinst.grasp import choose_grasp, parked_hand
-from hinst.instinct import Phase
+from hinst.instinct import GripCommand, Phase
 from hinst.objects import ObjectSpec, load_catalog, practice_objects
+from hinst.tooluse import ToolPhase
 
 #: where the primitives' objects are in the room: (name in the task graph, catalog name, x, y)
 ROOM_ITEMS = (
@@ -52,7 +61,8 @@ ROOM_ITEMS = (
     ("cup", "paper_cup_empty", 0.12, 0.06),
     ("medicine_box", "medicine_box", 0.2, 0.3),
 )
-HUMAN_PLACES = {"human", "person", "plate", "tray"}  # the human's plate is on the human's table
+HUMAN_PLACES = {"human", "person", "plate", "tray"}  # on the human's table
+TOOLS = ("tongs",)  # what the room holds as a tool (picked by its own grasp, see pick)
 
 
 @dataclass(frozen=True)
@@ -72,6 +82,14 @@ class RoomConfig:
     pour_rate_kg_s: float = 0.06
     pour_time_s: float = 2.5
     pour_raise_m: float = 0.08  # lift the pitcher this much more before tilting it
+    # the tongs on their holder (the hinge), the cake on its plate, the human's plate
+    tongs_hinge_m: tuple[float, float, float] = (-0.25, 0.0, 0.33)
+    cake_plate_xy_m: tuple[float, float] = (-0.03, 0.0)
+    cake_plate_size_m: tuple[float, float] = (0.18, 0.18)  # room for the tongs' open pads
+    human_plate_xy_m: tuple[float, float] = (1.40, 0.0)
+    human_plate_size_m: tuple[float, float] = (0.14, 0.14)
+    plate_rim_m: float = 0.006  # the plates' rims above their floors
+    tongs_down_clearance_m: float = 0.02  # the tongs' tips this far above a table, let go
 
 
 @dataclass
@@ -139,6 +157,7 @@ class ServiceEpisode(PickupEpisode):
         room: RoomConfig | None = None,
         config: PickupConfig | None = None,
         trace: bool = True,
+        tool_skill=None,
     ) -> None:
         cat = load_catalog()
         super().__init__(cat["egg"], controller, seed, config, trace=trace)
@@ -146,12 +165,17 @@ class ServiceEpisode(PickupEpisode):
         self.catalog = cat
         self.holding: str | None = None
         self.located: dict[str, object] = {}
+        self.first_seen: dict[str, np.ndarray] = {}  # where each object was first located
+        self.tool_skill = tool_skill
+        self.tool = None  # the tongs' episode steps while the hand holds them
+        self.in_tongs: str | None = None
 
     # -- the room --------------------------------------------------------------------------
     def setup(self) -> None:
         from hinst.sensor import TactileSensor
         from hinst.sim.bodies import build_object
         from hinst.sim.hand import SimHand
+        from hinst.sim.tools import Rack, Tongs, TrayConfig, build_tray
 
         w, r, c = self.world, self.room, self.config
         w.reset()
@@ -167,7 +191,19 @@ class ServiceEpisode(PickupEpisode):
                 built[(x, y)] = build_object(w, spec, (x, y))
             self.bodies[name] = built[(x, y)]
             self.specs[name] = spec
-        self.start = {n: np.array(w.pose(b)[0]) for n, b in self.bodies.items()}
+        # the tongs on their holder, the cake on its plate, the human's plate
+        self.tongs = Tongs(w, r.tongs_hinge_m)
+        self.rack = Rack(self.tongs)
+        self.bodies["tongs"] = self.tongs.body
+        self.cake_plate = TrayConfig(size_m=r.cake_plate_size_m, wall_height_m=r.plate_rim_m)
+        self.human_plate = TrayConfig(size_m=r.human_plate_size_m, wall_height_m=r.plate_rim_m)
+        build_tray(w, r.cake_plate_xy_m, self.cake_plate)
+        self.places["plate"] = build_tray(w, r.human_plate_xy_m, self.human_plate)  # on it
+        cake = practice_objects()["cake"]
+        self.bodies["cake"] = build_object(w, cake, r.cake_plate_xy_m)
+        pos, orn = w.pose(self.bodies["cake"])  # on the plate's floor, not the table
+        w.set_pose(self.bodies["cake"], (pos[0], pos[1], pos[2] + self.cake_plate.floor_top_m), orn)
+        self.specs["cake"] = cake
         self.base_xy = np.array(r.base_start_xy_m, dtype=float)
         self.base = w.add_box(
             (0.25, 0.2, 0.15), (*self.base_xy, -0.2), (0.3, 0.3, 0.35, 1), collides=False
@@ -184,6 +220,9 @@ class ServiceEpisode(PickupEpisode):
         self.attempt = 0
         self._settle()
 
+    def before_physics_step(self) -> None:
+        self.tongs.before_step()  # the tongs' spring and end stops act in every physics step
+
     def _hold_object(self, name: str) -> None:
         """The object the hand works on now: its grip force is summed, the judge watches it."""
         self.obj = self.target = self.bodies[name]
@@ -193,44 +232,73 @@ class ServiceEpisode(PickupEpisode):
     def _park(self) -> np.ndarray:
         return np.array([*self.base_xy, 0.0]) + np.array(self.room.park_offset_m)
 
-    def _target_xy(self, name: str) -> np.ndarray:
-        if name in HUMAN_PLACES:
-            return np.array(self.room.human_table_xy_m, dtype=float)
-        if name in self.bodies:
-            loc = self.located.get(name)
-            pos = loc.position_world_m if loc is not None else self.world.pose(self.bodies[name])[0]
-            return np.array(pos[:2], dtype=float)
-        return np.zeros(2)
+    def _target_xy(self, name: str) -> np.ndarray | None:
+        """Where the robot believes ``name`` is: where it last located it (None if never)."""
+        loc = self.located.get(name)
+        if loc is None and name in HUMAN_PLACES:
+            loc = self.located.get("human")
+        return None if loc is None else np.array(loc.position_world_m[:2], dtype=float)
+
+    def _frame(self, ahead_m: float | None = None):
+        """One RGB-D frame from the base's camera, looking at the robot's table, or turned to
+        look ``ahead_m`` ahead of the base, to the human's side of the room."""
+        from hinst.perception import add_depth_noise
+        from hinst.sim.rgbd import RGBDCamera, render
+
+        x, y = (float(v) for v in self.base_xy)
+        cam_pos = np.array([x, y, 0.0]) + np.array(self.room.camera_offset_m)
+        target = (0.0, 0.0, 0.0) if ahead_m is None else (x + ahead_m, y, 0.0)
+        cam = RGBDCamera(position_m=tuple(cam_pos), target_m=target)
+        return add_depth_noise(render(self.world, cam), self.config.depth_noise, self.rng)
+
+    def _look(self, body: int, name: str):
+        """``name``'s body located in a fresh frame; a place (the human's table, the plate) is
+        looked for across the room, then close in front of the base."""
+        from hinst.perception import LocateError, locate_object
+
+        views = (2.5, 0.7) if name in self.places else (None,)
+        for k, ahead in enumerate(views):
+            self._last_frame = frame = self._frame(ahead)
+            try:
+                return locate_object(frame, body, name=name, top_quantile=self.config.top_quantile)
+            except LocateError:
+                if k == len(views) - 1:
+                    raise
+
+    def _top_centre(self, body: int, band_m: float = 0.004) -> np.ndarray:
+        """The centre of ``body``'s points within ``band_m`` of its top, in the last frame (the
+        tongs' hinge block: the footprint of their open arms is not centred on it)."""
+        from hinst.perception import unproject
+
+        f = self._last_frame
+        v, u = np.nonzero(f.segmentation == body)
+        pts = unproject(f.depth_m, f.intrinsics, f.world_from_camera, u, v)
+        pts = pts[np.isfinite(pts).all(axis=1)]
+        top = pts[:, 2].max()
+        return pts[pts[:, 2] > top - band_m].mean(axis=0)
 
     # -- primitives ------------------------------------------------------------------------
     def visual_locate(self, name: str) -> StepReport:
-        from hinst.perception import LocateError, add_depth_noise, locate_object
-        from hinst.sim.rgbd import RGBDCamera, render
+        from hinst.perception import LocateError
 
         call = f"visual_locate({name})"
         if name not in self.bodies and name not in self.places:
             return not_in_room(call, name)
-        c = self.config
-        cam_pos = np.array([*self.base_xy, 0.0]) + np.array(self.room.camera_offset_m)
-        cam = RGBDCamera(position_m=tuple(cam_pos), target_m=(0.0, 0.0, 0.0))
-        frame = add_depth_noise(render(self.world, cam), c.depth_noise, self.rng)
         body = self.bodies.get(name, self.places.get(name))
         try:
-            loc = locate_object(frame, body, name=name, top_quantile=c.top_quantile)
+            loc = self._look(body, name)
         except LocateError as e:
             return StepReport(call, False, str(e))
-        if name in self.places:  # the human's table: found if what is seen lies on it
-            true = np.array(self.world.pose(body)[0])
+        self.located[name] = loc
+        true = np.array(self.world.pose(body)[0])  # the judge
+        if name in self.places:  # a table or a plate: found if what is seen lies on it
             d = np.abs(np.array(loc.position_world_m[:2]) - true[:2])
             on = bool(np.all(d < np.array(self.room.human_table_half_m[:2])))
-            return StepReport(
-                call, on, f"the human's table, centre seen {1000 * d.max():.0f} mm off"
-            )
-        self.located[name] = loc
-        true = np.array(self.world.pose(self.bodies[name])[0])
+            return StepReport(call, on, f"{name}, centre seen {1000 * d.max():.0f} mm off")
+        self.first_seen.setdefault(name, np.array(loc.position_world_m, dtype=float))
         err = float(np.linalg.norm(np.array(loc.position_world_m[:2]) - true[:2]))
         return StepReport(
-            f"visual_locate({name})",
+            call,
             err < 0.02,
             f"{loc.shape_class}, {1000 * err:.0f} mm off, extents "
             f"{', '.join(f'{100 * e:.1f}' for e in loc.extents_m)} cm",
@@ -241,10 +309,12 @@ class ServiceEpisode(PickupEpisode):
         paper's retry: a firmer start) and drive on, up to ``max_tries`` times."""
         if name not in self.bodies and name not in HUMAN_PLACES:
             return not_in_room(f"approach({name})", name)
+        if name in HUMAN_PLACES and self._target_xy(name) is None:
+            self.visual_locate("human")  # the human's table: look for it first
         rep = self._drive(name)
         lost = rep.detail.startswith("lost ") and rep.detail.split()[1]
         tries = 1
-        while not rep.success and lost and tries < self.config.max_tries:
+        while not rep.success and lost and lost not in TOOLS and tries < self.config.max_tries:
             tries += 1
             self.controller.retry()
             self.visual_locate(lost)
@@ -257,9 +327,20 @@ class ServiceEpisode(PickupEpisode):
             rep.detail += f" (picked up again, {tries} tries)"
         return rep
 
+    def _tick(self, phase, mount_at=None):
+        """One tick of whichever episode drives the hand: the room's grip, or the tongs'."""
+        if self.tool is None:
+            return self.step_tick(phase, mount_at)
+        self.tool.t = self.t
+        cmd = self.tool.step_tick(ToolPhase.CARRY, mount_at)
+        self.t = self.tool.t
+        return cmd
+
     def _drive(self, name: str) -> StepReport:
         r, c = self.room, self.config
         goal = self._target_xy(name)
+        if goal is None:
+            return StepReport(f"approach({name})", False, f"{name} was not located")
         d = goal - self.base_xy
         dist = float(np.linalg.norm(d))
         stop = max(0.0, dist - 0.8 * r.reach_m)
@@ -285,7 +366,7 @@ class ServiceEpisode(PickupEpisode):
             self.base_xy = start + (end - start) * (s * s * (3 - 2 * s))
             self.world.set_pose(self.base, (*self.base_xy, -0.2))
             hand = np.array([*self.base_xy, 0.0]) + hand_rel
-            cmd = self.step_tick(phase, lambda f, h=hand: h)
+            cmd = self._tick(phase, lambda f, h=hand: h)
             if holding and cmd.failed:
                 lost = self.holding
                 self._let_go()
@@ -295,18 +376,32 @@ class ServiceEpisode(PickupEpisode):
 
     def _let_go(self) -> None:
         """The object is gone: open the hand, rise, forget it."""
+        self.tool = None
+        self.in_tongs = None
+        self._grasp = None
         self.open_and_rise(Phase.RETREAT, (0.0, 0.0, 1.0), 0.1, 0.4)
         self.controller.reset()
         self.holding = None
 
     def _held(self, name: str) -> bool:
+        """The judge: ``name`` is in the hand (the tongs: in the hand, and what they carry
+        still between their pads)."""
+        if name in TOOLS:
+            tool = self.tool
+            return (
+                tool is not None
+                and tool._tongs_in_hand()
+                and (self.in_tongs is None or not tool.carried_lost())
+            )
         return self.watch.grip_n > 0.0 and self.world.pose(self.bodies[name])[0][2] > 0.03
 
     def pick(self, name: str, reset: bool = True) -> StepReport:
         """Pick ``name`` with the pickup's own attempt (approach, Hinst grasp, lift); retried
-        with a firmer start when the touch says it failed."""
+        with a firmer start when the touch says it failed. The tongs: the tool's grasp."""
         if name not in self.bodies:
             return not_in_room(f"pick({name})", name)
+        if name in TOOLS:
+            return self._pick_tongs(name)
         c = self.config
         self._hold_object(name)
         body = self.obj
@@ -326,12 +421,17 @@ class ServiceEpisode(PickupEpisode):
             self.move(Phase.APPROACH, start + up, 0.8, gated=False)
             self.move(Phase.APPROACH, start, 0.3, gated=False)
             record, ended = self._grasp_and_lift(grasp)
-            rise = self.world.pose(body)[0][2] - self.watch.z_start_m
-            if record is None and not ended and rise > c.held_lift_m:
+            if record is None and not ended:  # the touch says it is held: carry on
                 self.holding = name
+                # where the robot believes the object sits in its hand: where it grasped it
+                # relative to where it saw it
+                at_grasp = self._lift_goal - np.array([0.0, 0.0, c.lift_height_m])
+                self._grip_offset = at_grasp - np.array(view.position_world_m)
+                rise = self.world.pose(body)[0][2] - self.watch.z_start_m  # the judge
+                ok = rise > c.held_lift_m and not self.watch.crushed
                 return StepReport(
                     f"pick({name})",
-                    not self.watch.crushed,
+                    bool(ok),
                     f"{grasp.kind} grasp of a {grasp.shape_class}, lifted {100 * rise:.1f} cm"
                     + (", CRUSHED" if self.watch.crushed else "")
                     + (f", retries {attempt}" if attempt else ""),
@@ -344,33 +444,139 @@ class ServiceEpisode(PickupEpisode):
             self.visual_locate(name)  # where is it now?
         return StepReport(f"pick({name})", False, f"no stable lift in {c.max_tries} tries")
 
-    def move_hand(self, name: str) -> StepReport:
-        if self.holding is None:
-            return StepReport(f"move_hand({name})", False, "nothing held (lost, or never picked)")
-        goal_xy = self._slot(name)
-        off = self.hand.position_m - np.array(self.world.pose(self.bodies[self.holding])[0])
-        goal = np.array([goal_xy[0] + off[0], goal_xy[1] + off[1], self.hand.position_m[2]])
-        m = self.move(Phase.CARRY, goal, 1.5, until=lambda m: m.failed)
-        return StepReport(f"move_hand({name})", not m.failed and self._held(self.holding))
+    def _tongs_episode(self, hinge_aim_m: np.ndarray):
+        """The tongs' steps in this room: its world, hand, sensor, tongs and cake, with the
+        taught skill's policy."""
+        from hinst.experiments.teaching import skill_policy, taught_tongs_skill
+        from hinst.experiments.tongs import TongsEpisode
 
-    def _slot(self, name: str) -> np.ndarray:
-        """Where a delivered object goes: its own spot on the human's table."""
+        skill = self.tool_skill or taught_tongs_skill()
+        return TongsEpisode.in_world(
+            skill_policy(skill),
+            self.specs["cake"],
+            self.world,
+            self.hand,
+            self.sensor,
+            self.tongs,
+            self.rack,
+            self.bodies["cake"],
+            self.human_plate,
+            hinge_aim_m,
+            seed=self.seed,
+        )
+
+    def _pick_tongs(self, name: str) -> StepReport:
+        """Take the tongs off their holder: the grasp planned for the hinge the camera saw (the
+        top of the tongs' points, less the hinge block the robot knows its tool has)."""
+        call = f"pick({name})"
+        if self.holding is not None:
+            return StepReport(call, False, f"the hand holds {self.holding}")
+        if name in self.located:
+            self.visual_locate(name)  # look again from here, near the tongs, before reaching
+        loc = self.located.get(name)
+        if loc is None:
+            return StepReport(call, False, f"{name} not located")
+        tc = self.tongs.config
+        top_to_hinge = tc.hinge_offset_m + tc.hinge_size_m[2] / 2
+        x, y, _ = self._top_centre(self.tongs.body)
+        tool = self._tongs_episode(np.array([x, y, loc.top_z_m - top_to_hinge]))
+        self._grasp = None
+        self.target = self.tongs.body
+        tool.t = self.t
+        tool.go_to_tongs()
+        failure = tool.take_tongs()
+        self.t = tool.t
+        self.tongs_trace = tool.trace()
+        if failure is not None:
+            self._let_go()
+            return StepReport(call, False, failure.replace("_", " "))
+        self.tool, self.holding = tool, name
+        return StepReport(call, True, "tongs taken off their holder and held")
+
+    def tongs_skill(self, obj: str) -> StepReport:
+        """The taught tongs skill on ``obj`` (the cake), in this room: lower the held tongs
+        round the located object, squeeze through them until it is held, lift."""
+        call = f"skill:tongs_pick({obj})"
+        if obj not in self.bodies:
+            return not_in_room(call, obj)
+        tool = self.tool
+        if tool is None:
+            return StepReport(call, False, "the tongs are not in the hand")
+        loc = self.located.get(obj)
+        if loc is None:
+            return StepReport(call, False, f"{obj} not located")
+        length, width, _ = loc.extents_m
+        half_x = 0.5 * (
+            abs(length * math.cos(loc.yaw_rad)) + abs(width * math.sin(loc.yaw_rad))
+        )  # across the pads (world x)
+        tool.t = self.t
+        failure = tool.pick_with_tongs(np.array(loc.position_world_m), half_x)
+        self.t = tool.t
+        self.tongs_trace = tool.trace()
+        self.tongs_object = obj
+        if failure is not None:
+            if failure == "tongs_dropped":
+                self._let_go()
+            return StepReport(call, False, failure.replace("_", " "))
+        self.in_tongs = obj
+        self._tongs_object_height_m = float(loc.top_z_m - self.cake_plate.floor_top_m)
+        return StepReport(call, True, f"{obj} lifted in the tongs")
+
+    def move_hand(self, name: str) -> StepReport:
+        call = f"move_hand({name})"
+        if self.holding is None:
+            return StepReport(call, False, "nothing held (lost, or never picked)")
+        if self.tool is not None and self.in_tongs is None:
+            return StepReport(call, False, "the tongs hold nothing to carry")
+        if self.tool is not None and name in HUMAN_PLACES:
+            plate = self._locate_place("plate")
+            if plate is None:
+                return StepReport(call, False, "the human's plate was not seen")
+            self.tool.t = self.t
+            self.tool.move_over(plate)
+            self.t = self.tool.t
+            return StepReport(call, self._held(self.holding), "over the human's plate")
+        goal_xy = self._slot(name)
+        if goal_xy is None:
+            return StepReport(call, False, f"{name} was not located")
+        m = self.move_to_xy(goal_xy, 1.5)
+        return StepReport(call, not m.failed and self._held(self.holding))
+
+    def _locate_place(self, name: str) -> np.ndarray | None:
+        """Look for a place (the human's plate) from here; its seen centre, or None."""
+        from hinst.perception import LocateError
+
+        try:
+            loc = self._look(self.places[name], name)
+        except LocateError:
+            return None
+        self.located[name] = loc
+        return np.array(loc.position_world_m[:2], dtype=float)
+
+    def _slot(self, name: str) -> np.ndarray | None:
+        """Where a delivered object goes: its own spot on the human's table (as located)."""
         if name in HUMAN_PLACES:
+            table = self._target_xy("human")
+            if table is None:
+                return None
             k = len(self.delivered)
-            x, y = self.room.human_table_xy_m
-            return np.array([x - 0.08, y - 0.24 + 0.16 * (k % 4)])
+            return np.array([table[0] - 0.08, table[1] - 0.24 + 0.16 * (k % 4)])
         return self._target_xy(name)
 
     def place(self, name: str, target: str) -> StepReport:
+        call = f"place({name}, {target})"
         if name not in self.bodies:
-            return not_in_room(f"place({name}, {target})", name)
+            return not_in_room(call, name)
+        if name in TOOLS:
+            return self._put_down_tongs(call)
+        if self.in_tongs == name:
+            return self._release_from_tongs(call, name, target)
         if self.holding != name:
-            return StepReport(f"place({name}, {target})", False, f"not holding {name}")
+            return StepReport(call, False, f"not holding {name}")
         c = self.config
         body = self.bodies[name]
         if target in ("table",):
-            dest = self.start[name][:2]
-            self.move_to_xy(dest)
+            self.move_to_xy(self.first_seen[name][:2], 1.2)  # back where it was seen first
         down = self.hand.position_m - np.array([0.0, 0.0, c.lift_height_m - 0.003])
         self.move(Phase.PLACE, down, c.place_s, gated=False, until=lambda m: m.touchdown)
         self.wait(Phase.RELEASE, c.release_timeout_s, until=lambda m: m.released)
@@ -384,15 +590,79 @@ class ServiceEpisode(PickupEpisode):
             self.delivered.append(name)
         where = "on the human's table" if on_human else f"at z {pos[2]:.2f} m"
         return StepReport(
-            f"place({name}, {target})",
-            bool(ok),
-            where + (", CRUSHED on the way" if self.watch.crushed else ""),
+            call, bool(ok), where + (", CRUSHED on the way" if self.watch.crushed else "")
         )
 
-    def move_to_xy(self, dest_xy: np.ndarray) -> None:
-        off = self.hand.position_m - np.array(self.world.pose(self.bodies[self.holding])[0])
+    def _release_from_tongs(self, call: str, name: str, target: str) -> StepReport:
+        """Lower what the tongs hold onto the located plate and release it, keeping the tongs."""
+        if target != "plate":
+            return StepReport(call, False, f"the tongs put {name} only on a plate")
+        plate = self._target_xy("plate")
+        if plate is None:
+            plate = self._locate_place("plate")
+        if plate is None:
+            return StepReport(call, False, "the human's plate was not seen")
+        tool = self.tool
+        tool.t = self.t
+        true_plate = tuple(self.world.pose(self.places["plate"])[0][:2])  # the judge's
+        failure = tool.release_onto(
+            np.array([plate[0], plate[1], 0.0]), self._tongs_object_height_m, true_plate
+        )
+        self.t = tool.t
+        self.tongs_trace = tool.trace()
+        self.in_tongs = None
+        if failure is not None:
+            if failure == "tongs_dropped":
+                self._let_go()
+            return StepReport(call, False, failure.replace("_", " "))
+        self.delivered.append(name)
+        return StepReport(call, True, f"{name} released onto the human's plate, tongs kept")
+
+    def _put_down_tongs(self, call: str) -> StepReport:
+        """Beside the human's plate: lower the tongs until their tips are just above the table,
+        open the hand, rise. Judged: the tongs rest on a table, out of the hand."""
+        if self.tool is None:
+            return StepReport(call, False, "the tongs are not in the hand")
+        r = self.room
+        table = self._target_xy("human")
+        if table is None:
+            return StepReport(call, False, "the human's table was not located")
+        tool, tc = self.tool, self.tongs.config
+        # the tongs' tips hang this far below the fingers' pinch on their arms
+        tips = tc.arm_length_m - tool.config.grasp_below_hinge_m
+        pinch = tool.pinch_offset_m()
+        spot = np.array([table[0] - 0.1, table[1] + 0.25])
+        tool.t = self.t
+        above = np.array([*(spot - pinch[:2]), self.hand.position_m[2]])
+        tool.move(ToolPhase.MOVE, above, 1.2, gated=False)
+        down = np.array([above[0], above[1], tips + r.tongs_down_clearance_m - pinch[2]])
+        tool.move(ToolPhase.MOVE, down, 1.0, gated=False)
+        self.t = tool.t
+        self.tongs_trace = tool.trace()
+        self.tool = None
+        self.target = self.tongs.body
+        self.watch = ObjectWatch(self.world, self.tongs.body, None)
+        self._grasp = None  # the fingers open to their parked posture
+        self.controller.reset()
+        self.open_and_rise(Phase.RETREAT, (0.0, 0.0, 1.0), 0.12, 0.5, open_s=0.4)
+        self.wait(Phase.RETREAT, 0.5)
+        self.holding = None
+        # the judge: out of the hand, resting on a table (standing on their tips, or lying)
+        pos = np.array(self.tongs.hinge_pose()[0])
+        hx, hy, _ = r.human_table_half_m
+        cx, cy = r.human_table_xy_m
+        on_human = abs(pos[0] - cx) < hx and abs(pos[1] - cy) < hy
+        resting = 0.0 < pos[2] < tc.arm_length_m + 0.03
+        touched = self.force_on_target_n > 0.0
+        ok = on_human and resting and not touched
+        where = "on the human's table" if on_human and resting else f"at z {pos[2]:.2f} m"
+        return StepReport(call, bool(ok), where + (", still in the hand" if touched else ""))
+
+    def move_to_xy(self, dest_xy: np.ndarray, duration_s: float = 1.2) -> GripCommand:
+        """Carry the held object until it is (as the robot believes) over ``dest_xy``."""
+        off = self._grip_offset
         goal = np.array([dest_xy[0] + off[0], dest_xy[1] + off[1], self.hand.position_m[2]])
-        self.move(Phase.CARRY, goal, 1.2, until=lambda m: m.failed)
+        return self.move(Phase.CARRY, goal, duration_s, until=lambda m: m.failed)
 
     def hand_over(self, name: str, person: str) -> StepReport:
         return self.place(name, person)
@@ -403,12 +673,23 @@ class ServiceEpisode(PickupEpisode):
         return abs(pos[0] - cx) < hx and abs(pos[1] - cy) < hy and -0.01 < pos[2] < 0.15
 
     def pour(self, source: str, target: str) -> StepReport:
+        """Tilt the held pitcher over the located cup. The robot steers the pitcher's mouth
+        (followed from the hand's pose and the pitcher's size as seen) over where it saw the
+        cup; the water goes where the true mouth is (the simulation)."""
         r, c = self.room, self.config
+        call = f"pour({source}, {target})"
         if self.holding != source:
-            return StepReport(f"pour({source}, {target})", False, f"not holding {source}")
+            return StepReport(call, False, f"not holding {source}")
+        seen = self.located.get(target)
+        if seen is None:
+            return StepReport(call, False, f"{target} was not located")
         src, dst = self.bodies[source], self.bodies[target]
-        cup_xy = np.array(self.world.pose(dst)[0][:2])
+        cup_xy = np.array(seen.position_world_m[:2])
         R0 = matrix_from_quaternion(self.hand.orientation)
+        # the pitcher's mouth in the hand's frame: where it was seen, relative to the grasp
+        view = self.located[source]
+        centre_h = R0.T @ (-self._grip_offset)
+        mouth_h = centre_h + R0.T @ np.array([0.0, 0.0, view.extents_m[2] / 2])
         # tilt about the palm normal: the cup turns with the fingers and thumb (the squeeze axis
         # stays across it) and its mouth swings along the squeeze axis, towards the cup
         axis = R0[:, 0]
@@ -423,14 +704,16 @@ class ServiceEpisode(PickupEpisode):
         water = self.specs[source].mass_kg - 0.010  # the paper cup itself weighs 10 g
         m_src = self.specs[source].mass_kg
         m_dst = self.specs[target].mass_kg
+        true_cup_xy = np.array(self.world.pose(dst)[0][:2])  # the simulation's water
         poured = spilled = 0.0
         ticks = round(r.pour_time_s / c.tick_s)
         for k in range(ticks):
             f = min(1.0, 2.0 * k / ticks) if k < ticks / 2 else max(0.0, 2.0 - 2.0 * k / ticks)
             ang = r.pour_tilt_rad * (f * f * (3 - 2 * f))
             self.hand.orientation = matrix_to_quaternion(axis_angle_matrix(axis, ang) @ R0)
-            # keep the pitcher's mouth over the cup (the camera watches it): shift the hand
-            mouth = self._mouth(src)
+            # keep the pitcher's mouth (as the robot believes it) over the cup: shift the hand
+            R = matrix_from_quaternion(self.hand.orientation)
+            mouth = self.hand.position_m + R @ mouth_h
             shift = np.zeros(3)
             shift[:2] = 0.15 * (cup_xy - mouth[:2])
             cmd = self.step_tick(Phase.HOLD, lambda s, h=self.hand.position_m + shift: h)
@@ -439,8 +722,8 @@ class ServiceEpisode(PickupEpisode):
             if ang > r.pour_start_rad and water > 0:
                 dm = min(water, r.pour_rate_kg_s * c.tick_s)
                 water -= dm
-                mouth = self._mouth(src)
-                over = np.linalg.norm(mouth[:2] - cup_xy) < self.specs[target].size_m[0]
+                true_mouth = self._mouth(src)
+                over = np.linalg.norm(true_mouth[:2] - true_cup_xy) < self.specs[target].size_m[0]
                 if over:
                     poured += dm
                     m_dst += dm
@@ -451,38 +734,15 @@ class ServiceEpisode(PickupEpisode):
                 self.world.set_mass(src, m_src)
         ok = self._held(source) and poured > 0.6 * (self.specs[source].mass_kg - 0.010)
         return StepReport(
-            f"pour({source}, {target})",
-            bool(ok),
-            f"poured {1000 * poured:.0f} g, spilled {1000 * spilled:.0f} g",
+            call, bool(ok), f"poured {1000 * poured:.0f} g, spilled {1000 * spilled:.0f} g"
         )
 
     def _mouth(self, body: int) -> np.ndarray:
-        """The open top of a standing cup (its body z axis points out of the opening)."""
+        """The judge: the true open top of a standing cup (its body z axis points out of it)."""
         pos = self.world.pose(body)[0]
         R = self.world.rotation(body)
         name = next(n for n, b in self.bodies.items() if b == body)
         return np.array(pos) + R[:, 2] * self.specs[name].size_m[1] / 2
-
-    def tongs_skill(self, obj: str) -> StepReport:
-        """The taught tongs skill on ``obj`` (the cake): run with the instinct in the tongs scene,
-        not in this room, so the step is reported as not simulated (never ok) with that scene's
-        outcome, and nothing is delivered."""
-        from hinst.experiments.tongs import run_tongs
-        from hinst.tool_policies import instinct_policy
-
-        tools = practice_objects()
-        spec = tools[obj] if obj in tools else self.catalog[obj]
-        result, trace = run_tongs(instinct_policy(), spec, seed=self.seed)
-        self.tongs_trace = trace
-        self.tongs_object = obj
-        outcome = "succeeded" if result.success else f"failed ({result.failure})"
-        return StepReport(
-            f"skill:tongs_pick({obj})",
-            False,
-            f"the tongs and {obj} are not in this room: not simulated here; in the tongs scene "
-            f"the skill {outcome}",
-            simulated=False,
-        )
 
     # -- a whole plan ----------------------------------------------------------------------
     def execute(self, plan_json: dict) -> ServiceResult:
@@ -507,7 +767,12 @@ class ServiceEpisode(PickupEpisode):
             elif name.startswith("skill:"):
                 rep = self.tongs_skill(obj)
             elif name == "ask_human":
-                rep = StepReport("ask_human", True, call.get("text") or "")
+                rep = StepReport(
+                    "ask_human",
+                    False,
+                    f"no human in the simulated room to answer {call.get('text') or ''!r}",
+                    simulated=False,
+                )
             else:
                 rep = StepReport(name, False, "no such primitive in the simulation")
             rep.t_s = round(self.t - t0, 2)
@@ -521,17 +786,21 @@ class ServiceEpisode(PickupEpisode):
         return out
 
 
-def serve(command: str, prefer: list[str] | None = None, seed: int = 0, ask=None) -> ServiceResult:
+def serve(
+    command: str, prefer: list[str] | None = None, seed: int = 0, ask=None, skill=None
+) -> ServiceResult:
     """Plan ``command`` with the task graph and carry it out in the simulated room. A
     preference the plan needs and ``prefer`` does not give is asked with ``ask(question)``
-    (the terminal, from ``hinst serve``), else the graph's default order is used."""
+    (the terminal, from ``hinst serve``), else the graph's default order is used. ``skill``:
+    the tongs skill (a :class:`hinst.teaching.skills.Skill`; default: one taught by VHT from
+    synthetic demonstration 0)."""
     from hinst.controllers import make_controller
     from hinst.tasks import plan_request
 
     plan = plan_request(command, prefer, ask=ask)
     if not plan["ok"]:
         raise ValueError(plan["message"])
-    ep = ServiceEpisode(make_controller("hinst"), seed=seed)
+    ep = ServiceEpisode(make_controller("hinst"), seed=seed, tool_skill=skill)
     try:
         return ep.execute(plan)
     finally:

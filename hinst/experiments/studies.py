@@ -34,6 +34,9 @@ QUICK_OBJECTS = (
     "balloon",
     "jujube",
 )
+#: half of it, for the quick run's fault and disturbance studies (each object picked there is
+#: within the hand's reach: light and heavy, rigid and soft, a cup, a fruit, a small ball)
+QUICK_HALF_OBJECTS = ("paper_cup_water", "egg", "can", "banana", "sponge_ball_small", "jujube")
 
 
 def code_fingerprint() -> str:
@@ -62,10 +65,18 @@ def catalog_benchmark(
     fault: str | None = None,
     name: str | None = None,
     progress: bool = True,
+    objects: tuple[str, ...] | None = None,
 ) -> pd.DataFrame:
-    """All 55 catalog objects (or the quick cross-section) x controllers x trials."""
+    """All 55 catalog objects (or the quick cross-section, or the catalog names ``objects``)
+    x controllers x trials."""
     cat = load_catalog()
-    specs = [cat[n] for n in QUICK_OBJECTS] if quick else list(cat.values())
+    if objects is not None:
+        unknown = [n for n in objects if n not in cat]
+        if unknown:
+            raise ValueError(f"catalog_benchmark: unknown objects {unknown}; see hinst objects")
+        specs = [cat[n] for n in objects]
+    else:
+        specs = [cat[n] for n in QUICK_OBJECTS] if quick else list(cat.values())
     trials_list = make_trials(specs, controllers, trials, seed, faults=(fault,))
     label = name or ("catalog-quick" if quick else "catalog")
     if ext := external_fingerprint(controllers):  # your own controllers' source, too

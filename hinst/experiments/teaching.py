@@ -44,6 +44,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from functools import lru_cache
 
 import numpy as np
 import pandas as pd
@@ -552,19 +553,33 @@ def practice(
             )
         )
     else:
-        grips = skill.tool_use()
-        tool_use = (
-            ToolUseExperience(
-                grips["kp_tool_nm_per_rad"],
-                grips["kp_contact_nm_per_rad"],
-                grips.get("kp_release_nm_per_rad"),
-            )
-            if grips
-            else None
-        )
-        policy = instinct_policy(tool_use=tool_use, squeeze_through_tool=tool_use is not None)
+        policy = skill_policy(skill)
     result, _ = run_tongs(policy, spec, seed=seed, config=task)
     return _record(mode, spec, seed, result, errors)
+
+
+def skill_policy(skill: Skill):
+    """VHP's finger policy for a skill: the instinct, with the tool-use experience the skill
+    file holds (a VHT skill), or without it (a VT skill: the tongs are held, nothing squeezes
+    through them)."""
+    grips = skill.tool_use()
+    tool_use = (
+        ToolUseExperience(
+            grips["kp_tool_nm_per_rad"],
+            grips["kp_contact_nm_per_rad"],
+            grips.get("kp_release_nm_per_rad"),
+        )
+        if grips
+        else None
+    )
+    return instinct_policy(tool_use=tool_use, squeeze_through_tool=tool_use is not None)
+
+
+@lru_cache(maxsize=4)
+def taught_tongs_skill(seed: int = 0) -> Skill:
+    """The room's tongs skill when none is given: taught by VHT from the synthetic
+    demonstration ``seed`` on the lemon (as ``hinst teach --demo synthetic --mode vht``)."""
+    return teach("VHT", seed).skill
 
 
 STEP_COLUMNS = ("pick tongs", "pick object with tongs", "release onto tray")

@@ -208,6 +208,16 @@ class TongsEpisode(Episode):
         self.target = self.tongs.body
         self.rack = Rack(self.tongs)
         self.sensor = TactileSensor(c.sensor, seed=int(self.rng.integers(2**31)))
+        start, quat = self._tool_grasp(np.array(c.rack_hinge_m) + np.array(c.grasp_error_m))
+        self.hand = SimHand(w, start, quat, np.array(self.q_ref))
+        self.hand.set_opposition(3)
+
+    def _tool_grasp(self, hinge_aim_m: np.ndarray) -> tuple[np.ndarray, tuple]:
+        """The tongs' grasp for a hinge the robot believes at ``hinge_aim_m``: the finger
+        postures, the palm's grasp pose and the approach start (returned with the palm's
+        orientation)."""
+        c = self.config
+        tc = self.tongs.config
         d = c.grasp_below_hinge_m
         touch_span = tc.outer_width_m(d, tc.open_stop_opening_rad) + 2 * TIP_RADIUS_M
         # the finger row closes arm "b" against the thumb-held arm "a": the whole closing
@@ -223,15 +233,68 @@ class TongsEpisode(Episode):
             round(c.finger_spread_m * 1000),
         )
         self.R, quat = hand_orientation(0.0, side=True)
-        centre_h = np.array([c.tip_depth_m, 0.0, 0.01])
-        pinch = np.array(c.rack_hinge_m) - np.array([0.0, 0.0, d])
-        self.palm_grasp = pinch - self.R @ centre_h + np.array(c.grasp_error_m)
-        start = self.palm_grasp - c.approach_distance_m * self.R[:, 0]
-        q0 = self.postures.q(0.0)
-        self.hand = SimHand(w, start, quat, np.array(q0))
-        self.hand.set_opposition(3)
-        self.q_ref = np.array(q0)
+        pinch = np.asarray(hinge_aim_m, float) - np.array([0.0, 0.0, d])
+        self.palm_grasp = pinch - self.pinch_offset_m()
+        self.q_ref = np.array(self.postures.q(0.0))
         self._sign = [(k, self.postures.closing_sign[k]) for k in (*range(4), *range(12, 16))]
+        return self.palm_grasp - c.approach_distance_m * self.R[:, 0], quat
+
+    def _begin(self) -> None:
+        """The bookkeeping a run starts with (the clock, the judge's records, the policy)."""
+        self.start_clock()
+        self.events: list[tuple[float, str, int]] = []
+        self.hand_force = 0.0
+        self.pad_force = 0.0
+        self.peak_pad_force = 0.0
+        self.peak_dent = 0.0
+        self.crushed = False
+        self.hinge_offset: np.ndarray | None = None
+        self.policy.reset()
+        self.observer = PressureAngleCriterion(self.criterion_config, stiff=True)
+        self._observed_phase: ToolPhase | None = None
+
+    @classmethod
+    def in_world(
+        cls,
+        policy: ToolPolicy,
+        spec: ObjectSpec,
+        world,
+        hand,
+        sensor: TactileSensor,
+        tongs,
+        rack,
+        obj: int,
+        tray_config: TrayConfig,
+        hinge_aim_m: np.ndarray,
+        config: TongsTaskConfig | None = None,
+        seed: int = 0,
+    ) -> TongsEpisode:
+        """The task's steps in a world someone else built (the room): its hand (wherever it
+        is), its sensor, its tongs on their rack and its object; the tongs' grasp is planned
+        for the hinge the robot believes at ``hinge_aim_m``. Call :meth:`go_to_tongs`, then the
+        steps."""
+        ep = cls(policy, spec, seed, config, world=world)
+        ep.world, ep.hand, ep.sensor = world, hand, sensor
+        ep.tongs, ep.rack, ep.obj, ep.target = tongs, rack, obj, tongs.body
+        ep.tray_config = tray_config
+        ep._start, ep._quat = ep._tool_grasp(hinge_aim_m)
+        ep._begin()
+        return ep
+
+    def pinch_offset_m(self) -> np.ndarray:
+        """Where the fingers pinch the tongs' arms, relative to the palm (world frame)."""
+        return self.R @ np.array([self.config.tip_depth_m, 0.0, 0.01])
+
+    def go_to_tongs(self, clear_m: float = 0.1) -> None:
+        """From wherever the hand is: up by ``clear_m``, the wrist turned for the tongs' grasp,
+        over to the approach start, fingers open."""
+        P = ToolPhase
+        self.move(P.APPROACH, self.hand.position_m + np.array([0.0, 0.0, clear_m]), 0.5, False)
+        self.turn(P.APPROACH, self._quat, 0.5)
+        self.hand.set_opposition(3)
+        above = self._start + np.array([0.0, 0.0, clear_m])
+        self.move(P.APPROACH, above, 1.0, gated=False)
+        self.move(P.APPROACH, self._start, 0.4, gated=False)
 
     # -- the tick (see hinst.experiments.episode) ----------------------------------------------
     def reading(self, phase, pressure_v, interface_v) -> ToolReading:
@@ -321,30 +384,13 @@ class TongsEpisode(Episode):
         return np.array(self.world.pose(self.obj)[0])
 
     # -- the task ------------------------------------------------------------------------------
-    def run(self) -> TongsResult:
-        self._build()
-        self.start_clock()
-        self.events: list[tuple[float, str, int]] = []
-        self.hand_force = 0.0
-        self.pad_force = 0.0
-        self.peak_pad_force = 0.0
-        self.peak_dent = 0.0
-        self.crushed = False
-        self.hinge_offset: np.ndarray | None = None
-        self.policy.reset()
-        self.observer = PressureAngleCriterion(self.criterion_config, stiff=True)
-        self._observed_phase: ToolPhase | None = None
-        try:
-            outcome = self._task()
-        finally:
-            if self._own_world:
-                self.world.close()
+    def result(self, outcome: tuple[bool, bool, bool, str | None]) -> TongsResult:
+        """The run's result for ``outcome`` (picked the tongs, the object, released, failure)."""
         picked_tongs, picked_object, released, failure = outcome
-        pol = self.policy
-        learned = pol.experience()
+        learned = self.policy.experience()
         return TongsResult(
             object=self.spec.name,
-            policy=pol.name,
+            policy=self.policy.name,
             seed=self.seed,
             picked_tongs=picked_tongs,
             picked_object=picked_object,
@@ -359,88 +405,141 @@ class TongsEpisode(Episode):
             events=list(self.events),
         )
 
+    def run(self) -> TongsResult:
+        self._build()
+        self._begin()
+        try:
+            outcome = self._task()
+        finally:
+            if self._own_world:
+                self.world.close()
+        return self.result(outcome)
+
     def trace(self) -> pd.DataFrame:
         return pd.DataFrame(self.rows, columns=list(TRACE_COLUMNS))
 
     def _task(self) -> tuple[bool, bool, bool, str | None]:
+        """The whole task in the tongs scene: (picked the tongs, picked the object, released it,
+        the failure). The robot aims at the object and the tray where it believes they are:
+        their true places plus the task's locating errors (taught: the demonstration's)."""
+        c = self.config
+        self.wait(ToolPhase.APPROACH, c.settle_s)
+        failure = self.take_tongs()
+        if failure:
+            return False, False, False, failure
+        aim = self._object_pos() + np.array(c.object_error_m)
+        failure = self.pick_with_tongs(aim, self.spec.extents_m[0] / 2)
+        if failure:
+            return True, False, False, failure
+        tray_aim = np.array([*c.tray_xy_m, 0.0]) + np.array(c.tray_error_m)
+        failure = self.release_onto(tray_aim, self.spec.extents_m[2], c.tray_xy_m)
+        if failure:
+            return True, failure != "object_crushed", False, failure
+        return True, True, True, None
+
+    # -- the task's steps (the room's breakfast runs them one by one) ------------------------
+    def take_tongs(self) -> str | None:
+        """(a) From the approach start, pinch the tongs' arms on the rack until the policy calls
+        the grasp stable; the rack lets go; hold them. None, or the failure."""
         c = self.config
         P = ToolPhase
-        # (a) the tongs
-        self.wait(P.APPROACH, c.settle_s)
         self._go(P.APPROACH, self.palm_grasp, c.approach_s)
         cmd = self.wait(P.GRASP_TOOL, c.grasp_timeout_s, until=lambda m: m.stable)
         if not cmd.stable:
-            return False, False, False, "tongs_not_grasped"
+            return "tongs_not_grasped"
         self.wait(P.GRASP_TOOL, c.grasp_settle_s)
         self.rack.release()
         self.hinge_offset = np.array(self.tongs.hinge_pose()[0]) - self.hand.position_m
         if not self._held_for(P.CARRY, c.rack_hold_s):
-            return False, False, False, "tongs_dropped"
-        # (b) over the object, lower around it
+            return "tongs_dropped"
+        return None
+
+    def pick_with_tongs(self, aim_m: np.ndarray, half_width_m: float) -> str | None:
+        """(b, c) Carry the tongs over ``aim_m`` (where the robot believes the object's centre
+        is; ``half_width_m``: its half width between the pads), lower them around it, squeeze
+        and lift. None, or the failure (judged from the simulation)."""
+        c = self.config
+        P = ToolPhase
         # the thumb holds arm "a" still and the fingers close arm "b": put the object near
         # pad "a" (straddle_gap from it), not midway
         pad_a, pad_b = self._pad_faces()
         towards_b = (pad_b - pad_a) / np.linalg.norm(pad_b - pad_a)
-        r_obj = self.spec.extents_m[0] / 2
-        pads = pad_a + (c.straddle_gap_m + r_obj) * towards_b - self.hand.position_m
-        obj0 = self._object_pos()
+        pads = pad_a + (c.straddle_gap_m + half_width_m) * towards_b - self.hand.position_m
+        self._obj0 = self._object_pos()  # the judge's reference for the rise
         up = self.hand.position_m + np.array([0.0, 0.0, c.rack_clear_m])
         self._go(P.CARRY, up, c.rack_clear_s)
-        aim = obj0 + np.array(c.object_error_m)  # where the robot believes the tongs go
-        above = aim + np.array([0.0, 0.0, c.above_object_m]) - pads
+        above = aim_m + np.array([0.0, 0.0, c.above_object_m]) - pads
         self._go(P.CARRY, above, c.carry_s)
-        self._go(P.CARRY, aim - pads, c.lower_s)
+        self._go(P.CARRY, aim_m - pads, c.lower_s)
         if not self._tongs_in_hand():
-            return True, False, False, "tongs_dropped"
-        # (c) squeeze and lift
+            return "tongs_dropped"
         self.wait(P.SQUEEZE, c.squeeze_timeout_s, until=lambda m: m.stable)
         lift_goal = self.hand.position_m + np.array([0.0, 0.0, c.lift_height_m])
         self._go(P.LIFT, lift_goal, c.lift_s)
         if self.crushed:
-            return True, False, False, "object_crushed"
+            return "object_crushed"
         if not self._tongs_in_hand():
-            return True, False, False, "tongs_dropped"
-        rise = self._object_pos()[2] - obj0[2]
-        if rise < c.picked_rise_m:
-            return True, False, False, "object_not_gripped"
-        # (d) to the tray, lower, release
-        carried = self._object_pos() - self.hand.position_m  # where the tongs hold it
+            return "tongs_dropped"
+        if self._object_pos()[2] - self._obj0[2] < c.picked_rise_m:
+            return "object_not_gripped"
+        # where the robot believes the object hangs in the tongs: where it aimed it (the judge
+        # keeps where it truly hangs)
+        self.carried = pads
+        self._carried_true = self._object_pos() - self.hand.position_m
+        return None
 
-        def lost() -> bool:
-            now = self._object_pos() - self.hand.position_m
-            return bool(np.linalg.norm(now - carried) > c.lost_distance_m)
+    def carried_lost(self) -> bool:
+        """The judge: the object moved more than ``lost_distance_m`` in the tongs."""
+        now = self._object_pos() - self.hand.position_m
+        return bool(np.linalg.norm(now - self._carried_true) > self.config.lost_distance_m)
 
+    def move_over(self, xy_m: np.ndarray, duration_s: float | None = None) -> None:
+        """Carry the tongs (and what they hold) until it hangs over ``xy_m``, at this height."""
+        c = self.config
+        z = self.hand.position_m[2] + self.carried[2]
+        over = np.array([xy_m[0], xy_m[1], z]) - self.carried
+        self._go(ToolPhase.MOVE, over, c.move_s if duration_s is None else duration_s)
+
+    def release_onto(
+        self, tray_aim_m: np.ndarray, object_height_m: float, tray_xy_m: tuple[float, float]
+    ) -> str | None:
+        """(d) Over the tray the robot aims at (``tray_aim_m``: its centre, floor at
+        ``tray_aim_m[2]`` above the tray's own), lower the object (``object_height_m`` tall the
+        robot believes) onto it, release it with the policy's rule while keeping the tongs,
+        and raise the hand. None, or the failure; judged against the true tray at
+        ``tray_xy_m``."""
+        c = self.config
+        P = ToolPhase
+        self.move_over(tray_aim_m[:2])
         tray_c = self.tray_config
-        tray_aim = np.array([*c.tray_xy_m, 0.0]) + np.array(c.tray_error_m)
-        over = np.array([tray_aim[0], tray_aim[1], self._object_pos()[2]]) - carried
-        self._go(P.MOVE, over, c.move_s)
-        place_z = tray_c.floor_top_m + self.spec.extents_m[2] / 2 + c.place_clearance_m
-        if self._tongs_in_hand() and not lost():
-            place = np.array([tray_aim[0], tray_aim[1], place_z + tray_aim[2]]) - carried
-            self._go(P.MOVE, place, c.place_s)
+        place_z = tray_c.floor_top_m + object_height_m / 2 + c.place_clearance_m
+        if self._tongs_in_hand() and not self.carried_lost():
+            place = np.array([tray_aim_m[0], tray_aim_m[1], place_z + tray_aim_m[2]])
+            self._go(P.MOVE, place - self.carried, c.place_s)
         if self.crushed:
-            return True, False, False, "object_crushed"
+            return "object_crushed"
         if not self._tongs_in_hand():
-            return True, True, False, "tongs_dropped"
-        if lost() or self.pad_force <= 0.0:
-            return True, True, False, "object_dropped"
+            return "tongs_dropped"
+        if self.carried_lost() or self.pad_force <= 0.0:
+            return "object_dropped"
         self.wait(P.RELEASE, c.release_timeout_s, until=lambda m: m.released)
         held = self._held_for(P.HOLD, c.hold_s)
         retreat = self.hand.position_m + np.array([0.0, 0.0, c.retreat_height_m])
         self._go(P.HOLD, retreat, c.retreat_s)
         held = held and self._held_for(P.HOLD, 0.2)
         if self.crushed:
-            return True, False, False, "object_crushed"
+            return "object_crushed"
         if not held:
-            return True, True, False, "tongs_dropped"
+            return "tongs_dropped"
         pos = self._object_pos()
-        if pos[2] > place_z + 0.02 or self.pad_force > 0.0:
-            return True, True, False, "not_released"
+        true_z = tray_c.floor_top_m + self.spec.extents_m[2] / 2
+        if pos[2] > true_z + c.place_clearance_m + 0.02 or self.pad_force > 0.0:
+            return "not_released"
         half = np.array(tray_c.size_m) / 2
-        inside = np.all(np.abs(pos[:2] - np.array(c.tray_xy_m)) <= half)
+        inside = np.all(np.abs(pos[:2] - np.array(tray_xy_m)) <= half)
         if not inside or pos[2] < tray_c.floor_top_m:
-            return True, True, False, "missed_tray"
-        return True, True, True, None
+            return "missed_tray"
+        return None
 
 
 def run_tongs(
