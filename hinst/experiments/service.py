@@ -482,16 +482,26 @@ class ServiceEpisode(PickupEpisode):
         tool = self._tongs_episode(np.array([x, y, loc.top_z_m - top_to_hinge]))
         self._grasp = None
         self.target = self.tongs.body
-        tool.t = self.t
-        tool.go_to_tongs()
-        failure = tool.take_tongs()
-        self.t = tool.t
-        self.tongs_trace = tool.trace()
+        self._tool_run(tool, tool.go_to_tongs)
+        failure = self._tool_run(tool, tool.take_tongs)
         if failure is not None:
-            self._let_go()
-            return StepReport(call, False, failure.replace("_", " "))
+            return self._tool_failed(call, failure)
         self.tool, self.holding = tool, name
         return StepReport(call, True, "tongs taken off their holder and held")
+
+    def _tool_run(self, tool, step, *args):
+        """One of the tongs episode's steps, on the room's clock; the tongs' trace is kept."""
+        tool.t = self.t
+        out = step(*args)
+        self.t = tool.t
+        self.tongs_trace = tool.trace()
+        return out
+
+    def _tool_failed(self, call: str, failure: str) -> StepReport:
+        """A tongs step failed (judged by the tongs episode); with the tongs gone, let go."""
+        if failure in ("tongs_dropped", "tongs_not_grasped"):
+            self._let_go()
+        return StepReport(call, False, failure.replace("_", " "))
 
     def tongs_skill(self, obj: str) -> StepReport:
         """The taught tongs skill on ``obj`` (the cake), in this room: lower the held tongs
@@ -509,15 +519,9 @@ class ServiceEpisode(PickupEpisode):
         half_x = 0.5 * (
             abs(length * math.cos(loc.yaw_rad)) + abs(width * math.sin(loc.yaw_rad))
         )  # across the pads (world x)
-        tool.t = self.t
-        failure = tool.pick_with_tongs(np.array(loc.position_world_m), half_x)
-        self.t = tool.t
-        self.tongs_trace = tool.trace()
-        self.tongs_object = obj
+        failure = self._tool_run(tool, tool.pick_with_tongs, np.array(loc.position_world_m), half_x)
         if failure is not None:
-            if failure == "tongs_dropped":
-                self._let_go()
-            return StepReport(call, False, failure.replace("_", " "))
+            return self._tool_failed(call, failure)
         self.in_tongs = obj
         self._tongs_object_height_m = float(loc.top_z_m - self.cake_plate.floor_top_m)
         return StepReport(call, True, f"{obj} lifted in the tongs")
@@ -532,9 +536,7 @@ class ServiceEpisode(PickupEpisode):
             plate = self._locate_place("plate")
             if plate is None:
                 return StepReport(call, False, "the human's plate was not seen")
-            self.tool.t = self.t
-            self.tool.move_over(plate)
-            self.t = self.tool.t
+            self._tool_run(self.tool, self.tool.move_over, plate)
             return StepReport(call, self._held(self.holding), "over the human's plate")
         goal_xy = self._slot(name)
         if goal_xy is None:
@@ -602,19 +604,15 @@ class ServiceEpisode(PickupEpisode):
             plate = self._locate_place("plate")
         if plate is None:
             return StepReport(call, False, "the human's plate was not seen")
-        tool = self.tool
-        tool.t = self.t
         true_plate = tuple(self.world.pose(self.places["plate"])[0][:2])  # the judge's
-        failure = tool.release_onto(
-            np.array([plate[0], plate[1], 0.0]), self._tongs_object_height_m, true_plate
+        aim = np.array([plate[0], plate[1], 0.0])
+        tool = self.tool
+        failure = self._tool_run(
+            tool, tool.release_onto, aim, self._tongs_object_height_m, true_plate
         )
-        self.t = tool.t
-        self.tongs_trace = tool.trace()
         self.in_tongs = None
         if failure is not None:
-            if failure == "tongs_dropped":
-                self._let_go()
-            return StepReport(call, False, failure.replace("_", " "))
+            return self._tool_failed(call, failure)
         self.delivered.append(name)
         return StepReport(call, True, f"{name} released onto the human's plate, tongs kept")
 
@@ -632,13 +630,10 @@ class ServiceEpisode(PickupEpisode):
         tips = tc.arm_length_m - tool.config.grasp_below_hinge_m
         pinch = tool.pinch_offset_m()
         spot = np.array([table[0] - 0.1, table[1] + 0.25])
-        tool.t = self.t
         above = np.array([*(spot - pinch[:2]), self.hand.position_m[2]])
-        tool.move(ToolPhase.MOVE, above, 1.2, gated=False)
+        self._tool_run(tool, tool.move, ToolPhase.MOVE, above, 1.2, False)
         down = np.array([above[0], above[1], tips + r.tongs_down_clearance_m - pinch[2]])
-        tool.move(ToolPhase.MOVE, down, 1.0, gated=False)
-        self.t = tool.t
-        self.tongs_trace = tool.trace()
+        self._tool_run(tool, tool.move, ToolPhase.MOVE, down, 1.0, False)
         self.tool = None
         self.target = self.tongs.body
         self.watch = ObjectWatch(self.world, self.tongs.body, None)
