@@ -542,7 +542,10 @@ class ServiceEpisode(PickupEpisode):
         if goal_xy is None:
             return StepReport(call, False, f"{name} was not located")
         m = self.move_to_xy(goal_xy, 1.5)
-        return StepReport(call, not m.failed and self._held(self.holding))
+        # arrived? (a gated move stops short when the grasp is not called stable in time)
+        miss = float(np.linalg.norm(self.hand.position_m[:2] - self._move_goal[:2]))
+        ok = not m.failed and self._held(self.holding) and miss < 0.02
+        return StepReport(call, bool(ok), f"{100 * miss:.0f} cm short" if miss >= 0.02 else "")
 
     def _locate_place(self, name: str) -> np.ndarray | None:
         """Look for a place (the human's plate) from here; its seen centre, or None."""
@@ -617,19 +620,17 @@ class ServiceEpisode(PickupEpisode):
         return StepReport(call, True, f"{name} released onto the human's plate, tongs kept")
 
     def _put_down_tongs(self, call: str) -> StepReport:
-        """Beside the human's plate: lower the tongs until their tips are just above the table,
-        open the hand, rise. Judged: the tongs rest on a table, out of the hand."""
+        """Back where they were first seen (below their holder, on the robot's table): lower the
+        tongs until their tips are just above the table, open the hand, rise. Judged: the tongs
+        rest on a table, out of the hand."""
         if self.tool is None:
             return StepReport(call, False, "the tongs are not in the hand")
         r = self.room
-        table = self._target_xy("human")
-        if table is None:
-            return StepReport(call, False, "the human's table was not located")
         tool, tc = self.tool, self.tongs.config
         # the tongs' tips hang this far below the fingers' pinch on their arms
         tips = tc.arm_length_m - tool.config.grasp_below_hinge_m
         pinch = tool.pinch_offset_m()
-        spot = np.array([table[0] - 0.1, table[1] + 0.25])
+        spot = self.first_seen["tongs"][:2]
         above = np.array([*(spot - pinch[:2]), self.hand.position_m[2]])
         self._tool_run(tool, tool.move, ToolPhase.MOVE, above, 1.2, False)
         down = np.array([above[0], above[1], tips + r.tongs_down_clearance_m - pinch[2]])
@@ -647,16 +648,22 @@ class ServiceEpisode(PickupEpisode):
         hx, hy, _ = r.human_table_half_m
         cx, cy = r.human_table_xy_m
         on_human = abs(pos[0] - cx) < hx and abs(pos[1] - cy) < hy
+        on_own = max(abs(pos[0]), abs(pos[1])) < self.world.config.table_half_extents_m[0]
         resting = 0.0 < pos[2] < tc.arm_length_m + 0.03
         touched = self.force_on_target_n > 0.0
-        ok = on_human and resting and not touched
-        where = "on the human's table" if on_human and resting else f"at z {pos[2]:.2f} m"
+        ok = (on_human or on_own) and resting and not touched
+        where = (
+            f"on the {'human' if on_human else 'robot'}'s table"
+            if resting and (on_human or on_own)
+            else f"at z {pos[2]:.2f} m"
+        )
         return StepReport(call, bool(ok), where + (", still in the hand" if touched else ""))
 
     def move_to_xy(self, dest_xy: np.ndarray, duration_s: float = 1.2) -> GripCommand:
         """Carry the held object until it is (as the robot believes) over ``dest_xy``."""
         off = self._grip_offset
         goal = np.array([dest_xy[0] + off[0], dest_xy[1] + off[1], self.hand.position_m[2]])
+        self._move_goal = goal
         return self.move(Phase.CARRY, goal, duration_s, until=lambda m: m.failed)
 
     def hand_over(self, name: str, person: str) -> StepReport:
