@@ -103,3 +103,12 @@ def test_the_breakfast_with_cake_is_simulated_step_by_step_in_the_room():
         assert not by_call["skill:tongs_pick(cake)"]["ok"]
     if not by_call["skill:tongs_pick(cake)"]["ok"]:
         assert not by_call["move_hand(human)"]["ok"] and not d["delivered"]
+
+
+def test_serve_with_a_bad_skill_file_names_it_and_exits_2(tmp_path, capsys):
+    bad = tmp_path / "not_a_skill.json"
+    bad.write_text('{"hello": 1}')
+    assert main(["serve", "hand me my pills", "--skill", str(bad)]) == 2
+    assert "not_a_skill.json" in capsys.readouterr().err
+    assert main(["serve", "hand me my pills", "--skill", str(tmp_path / "none.json")]) == 2
+    assert "no such skill file" in capsys.readouterr().err

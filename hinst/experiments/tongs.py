@@ -15,7 +15,12 @@ decides grip gain ``kp`` and finger ``closure`` every 20 ms. Steps:
 (d) move over the tray, lower, open to release the object while keeping the tongs, hold, and
     raise the hand (``released``: the object rests on the tray and the tongs are still held).
 
-The finger postures are :func:`hinst.tool_postures.tool_postures`.
+The finger postures are :func:`hinst.tool_postures.tool_postures`. The steps are methods
+(:meth:`TongsEpisode.take_tongs`, :meth:`~TongsEpisode.pick_with_tongs`,
+:meth:`~TongsEpisode.move_over`, :meth:`~TongsEpisode.release_onto`) that take where the robot
+believes the object and the tray are; :meth:`TongsEpisode.in_world` runs them in another
+episode's world with its hand (the room's breakfast, :mod:`hinst.experiments.service`). Here
+in the tongs scene the robot aims at the true places plus the task's locating errors.
 
 Outcomes are judged from the simulation only: the tongs are *in the hand* while the hand touches
 them and their hinge stays within 4 cm of where the grasp put it; the object is *picked* if it
