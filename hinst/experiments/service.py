@@ -25,9 +25,9 @@ grasp:
   (:func:`hinst.experiments.teaching.skill_policy`: VHP, with the tool-use experience the
   skill file holds); ``skill:tongs_pick(cake)`` lowers the tongs round the located cake,
   squeezes through them and lifts; the base carries both; ``place(cake, plate)`` releases the
-  cake onto the located plate and keeps the tongs; ``place(tongs, table)`` lowers them onto the
-  human's table and opens the hand. The steps are those of :class:`hinst.experiments.tongs.
-  TongsEpisode`, run in this room's world with its hand.
+  cake onto the located plate and keeps the tongs; ``place(tongs, table)`` puts them back where
+  they were first seen, on the robot's table, and opens the hand. The steps are those of
+  :class:`hinst.experiments.tongs.TongsEpisode`, run in this room's world with its hand.
 
 The robot acts on what it perceives: the located positions and sizes, its own joint readings
 and where its hand is. Where an object sits in the hand is where the robot grasped it relative
@@ -221,7 +221,7 @@ class ServiceEpisode(PickupEpisode):
         self._settle()
 
     def before_physics_step(self) -> None:
-        self.tongs.before_step()  # the tongs' spring and end stops act in every physics step
+        self.tongs.before_step()  # the tongs' spring, stops and weight, in every physics step
 
     def _hold_object(self, name: str) -> None:
         """The object the hand works on now: its grip force is summed, the judge watches it."""
