@@ -56,6 +56,7 @@ __all__ = [
     "world_to_base",
     "min_area_rectangle",
     "estimate_table_z",
+    "top_centre",
     "DepthNoise",
     "add_depth_noise",
     "true_shape_class",
@@ -304,6 +305,18 @@ def estimate_table_z(frame_or_arrays: object, table_body_id: int) -> float:
         raise LocateError(f"table body {table_body_id}", "no table pixel is visible")
     pts = unproject(img.depth_m, img.intrinsics, img.world_from_camera, u, v)
     return float(np.median(pts[:, 2]))
+
+
+def top_centre(frame_or_arrays: object, body_id: int, band_m: float = 0.004) -> np.ndarray:
+    """Mean (x, y, z) of ``body_id``'s visible points within ``band_m`` of its highest one:
+    where the top of an object is when its footprint is not centred under it (the hinge block
+    of open tongs)."""
+    img = _as_depth_image(frame_or_arrays)
+    v, u = np.nonzero((img.segmentation == body_id) & np.isfinite(img.depth_m))
+    if len(u) == 0:
+        raise LocateError(f"body {body_id}", "it is not visible in the frame")
+    pts = unproject(img.depth_m, img.intrinsics, img.world_from_camera, u, v)
+    return pts[pts[:, 2] > pts[:, 2].max() - band_m].mean(axis=0)
 
 
 # ------------------------------------------------------------------------------------ locating

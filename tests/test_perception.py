@@ -242,3 +242,19 @@ def test_render_shapes(located):
         list(frame.camera.position_m), list(frame.camera.target_m), list(frame.camera.up)
     )
     np.testing.assert_allclose(frame.view_matrix, np.reshape(flat, (4, 4)).T)
+
+
+def test_top_centre_is_the_centre_of_the_topmost_points_not_of_the_footprint():
+    from hinst.perception import DepthImage, top_centre
+
+    # an identity camera (camera frame = world frame, z = depth): a body whose high points
+    # (z 1.0) sit at x 0..1 and whose low ones (z 0.5) spread far to one side
+    depth = np.full((1, 8), np.inf)
+    seg = np.full((1, 8), -1)
+    depth[0, :2], depth[0, 2:7] = 1.0, 0.5
+    seg[0, :7] = 7
+    img = DepthImage(depth, seg, np.eye(3), np.eye(4))
+    centre = top_centre(img, 7, band_m=0.01)
+    assert centre[2] == pytest.approx(1.0) and centre[0] == pytest.approx(0.5)
+    with pytest.raises(LocateError):
+        top_centre(img, 3)

@@ -165,6 +165,7 @@ class ServiceEpisode(PickupEpisode):
         self.catalog = cat
         self.holding: str | None = None
         self.located: dict[str, object] = {}
+        self.frames: dict[str, object] = {}  # the frame each object was last located in
         self.first_seen: dict[str, np.ndarray] = {}  # where each object was first located
         self.tool_skill = tool_skill
         self.tool = None  # the tongs' episode steps while the hand holds them
@@ -252,30 +253,20 @@ class ServiceEpisode(PickupEpisode):
         return add_depth_noise(render(self.world, cam), self.config.depth_noise, self.rng)
 
     def _look(self, body: int, name: str):
-        """``name``'s body located in a fresh frame; a place (the human's table, the plate) is
-        looked for across the room, then close in front of the base."""
+        """``name``'s body located in a fresh frame (returns it and the frame); a place (the
+        human's table, the plate) is looked for across the room, then close in front of the
+        base."""
         from hinst.perception import LocateError, locate_object
 
         views = (2.5, 0.7) if name in self.places else (None,)
         for k, ahead in enumerate(views):
-            self._last_frame = frame = self._frame(ahead)
+            frame = self._frame(ahead)
             try:
-                return locate_object(frame, body, name=name, top_quantile=self.config.top_quantile)
+                loc = locate_object(frame, body, name=name, top_quantile=self.config.top_quantile)
+                return loc, frame
             except LocateError:
                 if k == len(views) - 1:
                     raise
-
-    def _top_centre(self, body: int, band_m: float = 0.004) -> np.ndarray:
-        """The centre of ``body``'s points within ``band_m`` of its top, in the last frame (the
-        tongs' hinge block: the footprint of their open arms is not centred on it)."""
-        from hinst.perception import unproject
-
-        f = self._last_frame
-        v, u = np.nonzero(f.segmentation == body)
-        pts = unproject(f.depth_m, f.intrinsics, f.world_from_camera, u, v)
-        pts = pts[np.isfinite(pts).all(axis=1)]
-        top = pts[:, 2].max()
-        return pts[pts[:, 2] > top - band_m].mean(axis=0)
 
     # -- primitives ------------------------------------------------------------------------
     def visual_locate(self, name: str) -> StepReport:
@@ -286,10 +277,10 @@ class ServiceEpisode(PickupEpisode):
             return not_in_room(call, name)
         body = self.bodies.get(name, self.places.get(name))
         try:
-            loc = self._look(body, name)
+            loc, frame = self._look(body, name)
         except LocateError as e:
             return StepReport(call, False, str(e))
-        self.located[name] = loc
+        self.located[name], self.frames[name] = loc, frame
         true = np.array(self.world.pose(body)[0])  # the judge
         if name in self.places:  # a table or a plate: found if what is seen lies on it
             d = np.abs(np.array(loc.position_world_m[:2]) - true[:2])
@@ -468,6 +459,8 @@ class ServiceEpisode(PickupEpisode):
     def _pick_tongs(self, name: str) -> StepReport:
         """Take the tongs off their holder: the grasp planned for the hinge the camera saw (the
         top of the tongs' points, less the hinge block the robot knows its tool has)."""
+        from hinst.perception import top_centre
+
         call = f"pick({name})"
         if self.holding is not None:
             return StepReport(call, False, f"the hand holds {self.holding}")
@@ -478,7 +471,9 @@ class ServiceEpisode(PickupEpisode):
             return StepReport(call, False, f"{name} not located")
         tc = self.tongs.config
         top_to_hinge = tc.hinge_offset_m + tc.hinge_size_m[2] / 2
-        x, y, _ = self._top_centre(self.tongs.body)
+        # the hinge: the centre of the tongs' topmost points (their open arms' footprint is not
+        # centred under it)
+        x, y, _ = top_centre(self.frames[name], self.tongs.body)
         tool = self._tongs_episode(np.array([x, y, loc.top_z_m - top_to_hinge]))
         self._grasp = None
         self.target = self.tongs.body
@@ -552,7 +547,7 @@ class ServiceEpisode(PickupEpisode):
         from hinst.perception import LocateError
 
         try:
-            loc = self._look(self.places[name], name)
+            loc, _ = self._look(self.places[name], name)
         except LocateError:
             return None
         self.located[name] = loc
@@ -602,9 +597,8 @@ class ServiceEpisode(PickupEpisode):
         """Lower what the tongs hold onto the located plate and release it, keeping the tongs."""
         if target != "plate":
             return StepReport(call, False, f"the tongs put {name} only on a plate")
-        plate = self._target_xy("plate")
-        if plate is None:
-            plate = self._locate_place("plate")
+        seen = self.located.get("plate")  # the plate itself, never the table it is on
+        plate = np.array(seen.position_world_m[:2]) if seen else self._locate_place("plate")
         if plate is None:
             return StepReport(call, False, "the human's plate was not seen")
         true_plate = tuple(self.world.pose(self.places["plate"])[0][:2])  # the judge's
