@@ -13,7 +13,9 @@ The grasp kinds, chosen by :func:`grasp_kind` (the documented rule):
   reach it on one side and the opposed thumb on the other; cup-shaped objects from the side
   (palm vertical), lumps from above (palm down, below the equator of round things);
 * **fingertip**: a pinch of the middle finger and the thumb alone, for small objects (narrower
-  than ``small_width_m``), held below the equator when round;
+  than ``small_width_m``), held below the equator when round, or as low as the 12 mm fingertips
+  reach with their pads 0.5 mm over the table (``min_tip_height_m``; a grape's equator is 1.5 mm
+  below that);
 * **wrap**: a power grasp for tall cup-shaped objects (bottles, cans) and large or bulky-looking
   lumps (wider than the pinch serves, or more than ``bulky_volume_m3`` of visible volume): the
   palm against the object and every finger closing round it, from the side for cup-shaped ones,
@@ -59,7 +61,10 @@ class GraspConfig:
     closed_span_m: float = 2 * TIP_RADIUS_M  # close target: fingertip centres this far apart
     finger_spread_m: float = 0.035  # index/ring tips at +-spread along the fingers' row
     palm_clearance_m: float = 0.03  # palm underside above the object top (knuckles dip below it)
-    min_tip_height_m: float = 0.016  # fingertip centre above the table
+    # fingertip centre above the table: the pads pass 0.5 mm over it, so a small round object
+    # is held as near its equator as the 12 mm tips allow (a grape's centre is 11 mm up)
+    min_tip_height_m: float = TIP_RADIUS_M + 0.0005
+    tip_below_top_m: float = 0.016  # side grasp: fingertip centre at least this far below the top
     round_grasp_height: float = 0.75  # round objects: contact at this fraction of the radius
     approach_height_m: float = 0.10  # start of the approach this far from the grasp pose
     side_min_contact_m: float = 0.064  # side grasp: the palm (11.3 cm tall) clears the table
@@ -356,7 +361,7 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
     side = standing  # cups from the side (the paper's rule), the rest from above
     round_ = _round(view)
     if side:
-        z_contact = min(max(height / 2, c.side_min_contact_m), height - c.min_tip_height_m)
+        z_contact = min(max(height / 2, c.side_min_contact_m), height - c.tip_below_top_m)
     elif round_:
         z_contact = c.round_grasp_height * height / 2
     else:

@@ -92,6 +92,16 @@ def test_round_things_are_held_below_the_equator():
     assert grasp.contact_height_m < 0.067 / 2
 
 
+@pytest.mark.parametrize("diameter_m", [0.022, 0.026, 0.032])  # a grape, a jujube, a strawberry
+def test_small_round_things_are_held_as_low_as_the_fingertips_reach(diameter_m):
+    from hinst.hand_model import TIP_RADIUS_M
+
+    grasp = choose_grasp(view(diameter_m, diameter_m, diameter_m, flat_top=False))
+    assert grasp.kind == "fingertip"
+    # the pads clear the table, and the contact is within 2 mm of the equator or below it
+    assert TIP_RADIUS_M < grasp.contact_height_m <= max(diameter_m / 2, TIP_RADIUS_M + 0.002)
+
+
 @pytest.mark.parametrize(
     ("seen", "kind"),
     [
