@@ -20,8 +20,10 @@ The grasp kinds, chosen by :func:`grasp_kind` (the documented rule):
   lumps (wider than the pinch serves, or more than ``bulky_volume_m3`` of visible volume): the
   palm against the object and every finger closing round it, from the side for cup-shaped ones,
   from above for the rest;
-* **edge**: for flat objects, the paper's rule: the fingertips push the object to the table's
-  edge, then the hand pinches the overhang from the side, the thumb below.
+* **edge**: for flat objects, the paper's rule: the palm (fingers straight, out of the way) pushes
+  the object to the table's edge until 4.5 cm of it overhangs, or 40 % of its length if it is
+  short (so its centre of mass stays on the table), then the hand pinches the overhang from the
+  side, the thumb below.
 
 After a failed attempt the retry may choose a firmer kind (``firmer``: a pinch becomes a wrap),
 as well as a higher grip.
@@ -82,6 +84,7 @@ class GraspConfig:
     push_gap_m: float = 0.01  # the push starts with the palm this far behind the object
     push_clearance_m: float = 0.003  # the palm's lower edge this far above the table
     push_extra_m: float = 0.01  # push this much further than the overhang needs (it slides back)
+    max_overhang_fraction: float = 0.4  # never push more of its length than this over the edge
 
 
 @dataclass(frozen=True)
@@ -150,6 +153,10 @@ _SEED_FINGER = np.array([0.0, 0.9, 0.6, 0.5])
 _SEED_THUMB = np.array([1.3, 0.5, 0.5, 0.5])
 _SEED_FINGER_OPEN = np.array([0.0, 0.3, 1.0, 0.9])
 _SEED_THUMB_OPEN = np.array([1.3, 0.3, 0.3, 0.5])
+# the push to the table's edge: fingers straight and the thumb turned in against the palm's side,
+# so that only the palm's face meets the object (curled fingertips in front of the palm would
+# land on a thin object's top and pin it to the table)
+PUSH_POSTURE = (0.0, 0.0, 0.0, 0.0) * 3 + (0.26, 0.0, 0.0, 0.0)
 
 
 @lru_cache(maxsize=512)
@@ -277,7 +284,10 @@ def _edge_grasp(view: Located, c: GraspConfig, q_open, q_pinch_open) -> Grasp | 
     overhang = front - c.table_half_m
     thickness = view.extents_m[2]
     spread_mm = round(c.finger_spread_m * 1000)
-    if overhang < c.edge_overhang_m - 0.01:
+    # a short object (a coiled cable) overhangs less, so its centre of mass stays on the table
+    longest = c.max_overhang_fraction * 2 * half_x
+    wanted = min(c.edge_overhang_m, longest - c.push_extra_m)
+    if overhang < wanted - 0.01:
         # the push: the palm upright and facing +x, its lower edge just above the table, flat
         # against the object's back (a rigid face does not ride over a thin object, as a
         # compliant fingertip would)
@@ -293,13 +303,13 @@ def _edge_grasp(view: Located, c: GraspConfig, q_open, q_pinch_open) -> Grasp | 
                 PALM_HALF_HEIGHT_M + c.push_clearance_m,
             ]
         )
-        distance = c.table_half_m + c.edge_overhang_m + c.push_extra_m - front + c.push_gap_m
+        distance = c.table_half_m + wanted + c.push_extra_m - front + c.push_gap_m
         return Grasp(
             yaw_rad=0.0,
             palm_position_m=tuple(float(v) for v in palm),
             palm_orientation_xyzw=quat,
-            q_open=q_open,
-            q_close=q_open,
+            q_open=PUSH_POSTURE,
+            q_close=PUSH_POSTURE,
             contact_height_m=thickness / 2,
             width_m=thickness,
             reach_error_m=0.0,
@@ -317,7 +327,7 @@ def _edge_grasp(view: Located, c: GraspConfig, q_open, q_pinch_open) -> Grasp | 
     R = np.column_stack([x_h, np.cross(z_h, x_h), z_h])
     quat = matrix_to_quaternion(R)
     half = thickness / 2
-    target = np.array([c.table_half_m + min(overhang, c.edge_overhang_m) / 2, y, half])
+    target = np.array([c.table_half_m + min(overhang, wanted) / 2, y, half])
     z_mid = _z_mid(2 * (half + TIP_RADIUS_M))
     palm = target - R @ np.array([c.tip_depth_m, 0.0, z_mid])
     q_close, err = _posture(

@@ -102,6 +102,26 @@ def test_small_round_things_are_held_as_low_as_the_fingertips_reach(diameter_m):
     assert TIP_RADIUS_M < grasp.contact_height_m <= max(diameter_m / 2, TIP_RADIUS_M + 0.002)
 
 
+@pytest.mark.parametrize(("length_m", "overhang_m"), [(0.08, 0.032), (0.15, 0.055)])
+def test_a_flat_object_is_pushed_by_the_palm_and_keeps_its_centre_on_the_table(
+    length_m, overhang_m
+):
+    from hinst.grasp import PALM_FACE_X_M, GraspConfig
+    from hinst.hand_model import HandGeometry, forward_kinematics
+
+    c = GraspConfig()
+    flat = view(length_m, length_m / 2, 0.012, shape="flat", xy=(0.25, 0.0))  # a cable, a phone
+    push = choose_grasp(flat, c)
+    assert push.kind == "edge" and push.push_to_m is not None
+    # the palm's face ends the push where the object's back is: its front then overhangs by
+    front = push.push_to_m[0] + PALM_FACE_X_M + length_m
+    assert front - c.table_half_m == pytest.approx(overhang_m, abs=1e-6)
+    assert front - c.table_half_m < length_m / 2  # its centre of mass stays on the table
+    # only the palm meets it: the three fingers' tips are not in front of the palm's face
+    tips = forward_kinematics(HandGeometry(), np.array(push.q_open))
+    assert (tips[:3, 0] <= PALM_FACE_X_M).all()
+
+
 @pytest.mark.parametrize(
     ("seen", "kind"),
     [

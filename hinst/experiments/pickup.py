@@ -404,7 +404,7 @@ class PickupEpisode(Episode):
         self.move(Phase.APPROACH, start, 0.3, gated=False)
 
     def _push_to_edge(self, grasp: Grasp) -> Grasp:
-        """A flat object: push it towards the table's edge with the fingertips (up to twice),
+        """A flat object: push it towards the table's edge with the palm (up to twice),
         look again, and return the grasp for the overhang (paper: "flat -> push to the table
         edge first, then pick")."""
         c = self.config
