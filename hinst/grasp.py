@@ -13,13 +13,13 @@ The grasp kinds, chosen by :func:`grasp_kind` (the documented rule):
   reach it on one side and the opposed thumb on the other; cup-shaped objects from the side
   (palm vertical), lumps from above (palm down, below the equator of round things);
 * **fingertip**: a pinch of the middle finger and the thumb alone, for small objects (narrower
-  than ``small_width_m``), held below the equator when round, or as low as the 12 mm fingertips
-  reach with their pads 0.5 mm over the table (``min_tip_height_m``; a grape's equator is 1.5 mm
-  below that);
+  than ``small_width_m`` and shorter than the fingers' row), held below the equator when round,
+  or as low as the 12 mm fingertips reach with their pads 0.5 mm over the table
+  (``min_tip_height_m``; a grape's equator is 1.5 mm below that);
 * **wrap**: a power grasp for tall cup-shaped objects (bottles, cans) and large or bulky-looking
   lumps (wider than the pinch serves, or more than ``bulky_volume_m3`` of visible volume): the
   palm against the object and every finger closing round it, from the side for cup-shaped ones,
-  from above for the rest;
+  from above for the rest (held at ``wrap_grasp_height`` of its height, above its centre of mass);
 * **edge**: for flat objects, the paper's rule: the palm (fingers straight, out of the way) pushes
   the object to the table's edge until 4.5 cm of it overhangs, or 40 % of its length if it is
   short (so its centre of mass stays on the table), then the hand pinches the overhang from the
@@ -68,6 +68,10 @@ class GraspConfig:
     min_tip_height_m: float = TIP_RADIUS_M + 0.0005
     tip_below_top_m: float = 0.016  # side grasp: fingertip centre at least this far below the top
     round_grasp_height: float = 0.75  # round objects: contact at this fraction of the radius
+    # a wrap from above of a flat-topped lump: contact at this fraction of its height, above its
+    # centre of mass (the pinch: at half), so the held object hangs below its contacts (stable)
+    # instead of balancing on them, and the palm comes down close over its top
+    wrap_grasp_height: float = 0.75
     approach_height_m: float = 0.10  # start of the approach this far from the grasp pose
     side_min_contact_m: float = 0.064  # side grasp: the palm (11.3 cm tall) clears the table
     hook_above_contact_m: float = 0.025  # use the hooked pre-shape if the top is this far above
@@ -236,20 +240,23 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
     * flat -> ``edge`` (push it to the table's edge, then pick the overhang);
     * cup-shaped: a tall one (a bottle or a can: height >= ``tall_aspect`` x width) -> ``wrap``
       from the side, the rest (a cup) -> ``pinch`` from the side (the paper's rule);
-    * a lump: narrower than ``small_width_m`` -> ``fingertip``; wider than the pinch serves or
-      bulky (more than ``bulky_volume_m3``) -> ``wrap`` from above; otherwise ``pinch``.
+    * a lump: narrower than ``small_width_m`` and shorter than the fingers' row (twice
+      ``finger_spread_m``) -> ``fingertip``; wider than the pinch serves or bulky (more than
+      ``bulky_volume_m3``) -> ``wrap`` from above; otherwise ``pinch`` (a long thin thing, a
+      marker, takes every finger that reaches along it: two fingertips alone let it spin about
+      the squeeze axis).
 
     ``firmer`` (a retry after a failed attempt): a pinch or fingertip pinch becomes a wrap."""
     c = config or GraspConfig()
     if view.shape_class == "flat":
         return "edge"
-    _, width, height = view.extents_m
+    length, width, height = view.extents_m
     if view.shape_class == "cup":
         return "wrap" if firmer or height >= c.tall_aspect * width else "pinch"
     bulky = width > c.pinch_max_width_m or visible_volume_m3(view) > c.bulky_volume_m3
     if bulky or (firmer and width >= c.small_width_m):
         return "wrap"
-    if width < c.small_width_m:
+    if width < c.small_width_m and length < 2 * c.finger_spread_m:
         return "fingertip"
     return "pinch"
 
@@ -375,7 +382,8 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
     elif round_:
         z_contact = c.round_grasp_height * height / 2
     else:
-        z_contact = max(height / 2, height + c.palm_clearance_m - (c.tip_depth_m - 0.011))
+        fraction = c.wrap_grasp_height if kind == "wrap" else 0.5
+        z_contact = max(fraction * height, height + c.palm_clearance_m - (c.tip_depth_m - 0.011))
     z_contact = max(z_contact, c.min_tip_height_m)
     half = _half_width_at(view, min(z_contact, height))
     half_open = _max_half_width_above(view, z_contact)

@@ -92,6 +92,13 @@ def test_round_things_are_held_below_the_equator():
     assert grasp.contact_height_m < 0.067 / 2
 
 
+def test_a_wrap_from_above_holds_a_box_above_its_centre_of_mass():
+    gloves = choose_grasp(view(0.2, 0.1, 0.03))  # wider than the pinch serves: a wrap
+    assert gloves.kind == "wrap" and gloves.contact_height_m > 0.6 * 0.03
+    case = choose_grasp(view(0.054, 0.045, 0.022))  # a pinch across its side, at half height
+    assert case.kind == "pinch" and case.contact_height_m <= 0.5 * 0.022 + 0.0025
+
+
 @pytest.mark.parametrize("diameter_m", [0.022, 0.026, 0.032])  # a grape, a jujube, a strawberry
 def test_small_round_things_are_held_as_low_as_the_fingertips_reach(diameter_m):
     from hinst.hand_model import TIP_RADIUS_M
@@ -127,6 +134,7 @@ def test_a_flat_object_is_pushed_by_the_palm_and_keeps_its_centre_on_the_table(
     [
         (view(0.06, 0.05, 0.04), "pinch"),
         (view(0.026, 0.026, 0.026, flat_top=False), "fingertip"),  # a grape
+        (view(0.13, 0.018, 0.018, flat_top=False), "pinch"),  # a marker: every finger along it
         (view(0.067, 0.066, 0.12, shape="cup"), "wrap"),  # a can: tall
         (view(0.077, 0.077, 0.091, shape="cup"), "pinch"),  # a paper cup, from the side
         (view(0.2, 0.2, 0.2, flat_top=False), "wrap"),  # a 20 cm ball
