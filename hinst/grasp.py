@@ -234,12 +234,27 @@ def visible_volume_m3(view: Located) -> float:
     return box * (math.pi / 6 if _round(view) and length < 1.3 * width else 1.0)
 
 
+def from_the_side(view: Located, config: GraspConfig | None = None) -> bool:
+    """A cup-shaped object is taken from the side (the paper's rule) if the fingers reach round
+    its middle from there: the palm stops at the object's end, so half its length, the palm's
+    face and the wrap's gap must fit inside the fingertips' reach (``tip_depth_m`` less a pad).
+    A standing box longer than that (a cereal box: 19 cm) is taken from above instead, where the
+    fingers' row lies along it."""
+    c = config or GraspConfig()
+    if view.shape_class != "cup":
+        return False
+    reach = c.tip_depth_m - TIP_RADIUS_M - PALM_FACE_X_M - c.wrap_gap_m
+    return view.extents_m[0] / 2 <= reach
+
+
 def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = False) -> str:
     """The rule, on what the camera saw:
 
     * flat -> ``edge`` (push it to the table's edge, then pick the overhang);
-    * cup-shaped: a tall one (a bottle or a can: height >= ``tall_aspect`` x width) -> ``wrap``
-      from the side, the rest (a cup) -> ``pinch`` from the side (the paper's rule);
+    * cup-shaped and within the fingers' reach from the side (:func:`from_the_side`): a tall one
+      (a bottle or a can: height >= ``tall_aspect`` x width) -> ``wrap`` from the side, the rest
+      (a cup) -> ``pinch`` from the side (the paper's rule); a longer standing box is planned as
+      a lump, from above;
     * a lump: narrower than ``small_width_m`` and shorter than the fingers' row (twice
       ``finger_spread_m``) -> ``fingertip``; wider than the pinch serves or bulky (more than
       ``bulky_volume_m3``) -> ``wrap`` from above; otherwise ``pinch`` (a long thin thing, a
@@ -251,7 +266,7 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
     if view.shape_class == "flat":
         return "edge"
     length, width, height = view.extents_m
-    if view.shape_class == "cup":
+    if from_the_side(view, c):
         return "wrap" if firmer or height >= c.tall_aspect * width else "pinch"
     bulky = width > c.pinch_max_width_m or visible_volume_m3(view) > c.bulky_volume_m3
     if bulky or (firmer and width >= c.small_width_m):
@@ -374,8 +389,7 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
     length, width, height = view.extents_m
     x, y = view.position_world_m[0], view.position_world_m[1]
     squeeze_yaw = view.yaw_rad + math.pi / 2  # across the width (the narrow horizontal extent)
-    standing = view.shape_class == "cup"
-    side = standing  # cups from the side (the paper's rule), the rest from above
+    side = from_the_side(view, c)  # cups from the side (the paper's rule), the rest from above
     round_ = _round(view)
     if side:
         z_contact = min(max(height / 2, c.side_min_contact_m), height - c.tip_below_top_m)

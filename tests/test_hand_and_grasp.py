@@ -92,6 +92,14 @@ def test_round_things_are_held_below_the_equator():
     assert grasp.contact_height_m < 0.067 / 2
 
 
+def test_a_standing_box_too_long_to_reach_round_is_taken_from_above():
+    can = choose_grasp(view(0.066, 0.066, 0.115, shape="cup"))
+    assert can.side and can.kind == "wrap"
+    cereal = choose_grasp(view(0.19, 0.06, 0.27, shape="cup"))  # the palm would stop 9.5 cm out
+    assert not cereal.side and cereal.kind == "wrap"
+    assert abs(np.sin(cereal.yaw_rad)) == pytest.approx(1.0)  # squeezed across its 6 cm
+
+
 def test_a_wrap_from_above_holds_a_box_above_its_centre_of_mass():
     gloves = choose_grasp(view(0.2, 0.1, 0.03))  # wider than the pinch serves: a wrap
     assert gloves.kind == "wrap" and gloves.contact_height_m > 0.6 * 0.03
