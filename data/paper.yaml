@@ -51,6 +51,10 @@ rows:
     what: Hinst with a dead sensor / 3x noise / 0.2 s dropout / a push in transport
     paper: (not in the paper)
     notebook: "04"
+  - key: push_margin
+    what: the push in transport, by whether the grip's friction (friction x peak grip) exceeds the shove
+    paper: (not in the paper)
+    notebook: "04"
   - key: generated
     what: random new objects within reach, Hinst vs fixed
     paper: (not in the paper)

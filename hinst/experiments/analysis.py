@@ -156,3 +156,17 @@ def success_by_grasp(table: pd.DataFrame) -> pd.DataFrame:
     t = table.assign(grasp_type=table.grasp_type.fillna("none"))
     g = t.groupby(["controller", "grasp_type"]).success
     return pd.DataFrame({"trials": g.size(), "success": g.mean()})
+
+
+def push_holding(
+    faults: pd.DataFrame, friction: dict[str, float], push_force_n: float
+) -> pd.DataFrame:
+    """The push fault's trials, each with the friction its grip could oppose the shove with:
+    the object's friction coefficient times the trial's peak grip force (the sum of the hand's
+    normal forces on the object, the peak over the whole pickup: an upper bound on the grip at
+    the moment of the push). ``above_push``: that friction exceeds the push's ``push_force_n``.
+    Trials of objects outside the hand's reach are left out."""
+    t = within_reach(faults[faults.fault == "push"]).copy()
+    t["friction_hold_n"] = t.object.map(friction) * t.peak_grip_force_n
+    t["above_push"] = t.friction_hold_n > push_force_n
+    return t[["object", "success", "failure", "peak_grip_force_n", "friction_hold_n", "above_push"]]

@@ -323,3 +323,22 @@ def service_values(score: dict, steps: pd.DataFrame, results: dict) -> dict:
             + (f"; {len(not_sim)} steps not simulated" if len(not_sim) else ""),
         },
     }
+
+
+def push_values(push: pd.DataFrame, push_force_n: float) -> dict:
+    """The push fault split by whether the grip's friction exceeds the shove
+    (:func:`hinst.experiments.analysis.push_holding`'s table)."""
+    above, below = push[push.above_push], push[~push.above_push]
+    return {
+        "push_margin": {
+            "value": {
+                "above": rate(int(above.success.sum()), len(above)),
+                "below": rate(int(below.success.sum()), len(below)),
+                "push_force_n": float(push_force_n),
+            },
+            "text": f"held in {_pct(above.success.mean()) if len(above) else 'no'} of the "
+            f"{len(above)} trials whose friction x peak grip exceeds the {push_force_n:g} N "
+            f"shove, in {_pct(below.success.mean()) if len(below) else 'no'} of the "
+            f"{len(below)} below it",
+        }
+    }

@@ -5,7 +5,13 @@ plotting logic lives in a notebook. The figures live in one module per part of t
 from __future__ import annotations
 
 from hinst.plots._base import FINGER_COLORS, save
-from hinst.plots.pickups import fig4a_success, fig4b_comparison, fig_robustness, fig_tradeoff
+from hinst.plots.pickups import (
+    fig4a_success,
+    fig4b_comparison,
+    fig_push_margin,
+    fig_robustness,
+    fig_tradeoff,
+)
 from hinst.plots.service import fig6b_task_graph, fig6c_tactile
 from hinst.plots.signals import (
     fig3b_typical_signals,
@@ -26,6 +32,7 @@ __all__ = [
     "fig6c_tactile",
     "figS5_threshold_calibration",
     "figS6_pressure_angle",
+    "fig_push_margin",
     "fig_robustness",
     "fig_tradeoff",
     "pickup_overview",

@@ -176,6 +176,29 @@ def fig_robustness(table: pd.DataFrame, healthy_success: float | None = None):
     return fig
 
 
+def fig_push_margin(push: pd.DataFrame, push_force_n: float, seed: int = 0):
+    """The push fault, trial by trial: held or lost against the friction its grip could oppose
+    the shove with (friction coefficient x peak grip force; see
+    :func:`hinst.experiments.analysis.push_holding`), with the push's force marked."""
+    fig, ax = plt.subplots(figsize=(7, 3.0))
+    rng = np.random.default_rng(seed)  # vertical jitter only, so points do not hide each other
+    rows = ((False, "#7f8c8d", "lost"), (True, "#c0392b", "held"))
+    for y, (held, colour, label) in enumerate(rows):
+        g = push[push.success == held]
+        x = np.maximum(g.friction_hold_n.to_numpy(float), 1e-2)
+        jitter = rng.uniform(-0.2, 0.2, len(x))
+        ax.scatter(x, y + jitter, s=14, color=colour, alpha=0.7, label=label)
+    ax.axvline(push_force_n, color="k", ls="--", lw=1, label=f"the push: {push_force_n:g} N")
+    ax.set_xscale("log")
+    ax.set_yticks([0, 1], ["lost", "held"])
+    ax.set_ylim(-0.6, 1.6)
+    ax.set_xlabel("object's friction x peak grip force (N)")
+    ax.set_title("the push in transport: held when the grip's friction exceeds the shove")
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return fig
+
+
 TRADEOFF_CATEGORIES = ("fragile", "slippery", "heavy", "soft")
 
 
