@@ -193,7 +193,7 @@ def fig_push_margin(push: pd.DataFrame, push_force_n: float, seed: int = 0):
     ax.set_yticks([0, 1], ["lost", "held"])
     ax.set_ylim(-0.6, 1.6)
     ax.set_xlabel("object's friction x peak grip force (N)")
-    ax.set_title("the push in transport: held when the grip's friction exceeds the shove")
+    ax.set_title("the push in transport, against the friction the grip could oppose it with")
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     return fig
