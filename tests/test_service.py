@@ -112,3 +112,51 @@ def test_serve_with_a_bad_skill_file_names_it_and_exits_2(tmp_path, capsys):
     assert "not_a_skill.json" in capsys.readouterr().err
     assert main(["serve", "hand me my pills", "--skill", str(tmp_path / "none.json")]) == 2
     assert "no such skill file" in capsys.readouterr().err
+
+
+@pytest.mark.sim
+def test_the_hand_rides_smoothly_on_the_base_and_the_egg_arrives(monkeypatch):
+    import numpy as np
+
+    from hinst.controllers import make_controller
+    from hinst.experiments.service import ServiceEpisode
+    from hinst.sim.hand import SimHand
+
+    ep = ServiceEpisode(make_controller("hinst"), seed=0, trace=False)
+    mounts: list[tuple[str, np.ndarray]] = []
+    real = SimHand.set_mount
+
+    def record(self, position_m, orientation_xyzw):
+        mounts.append((getattr(ep, "phase_now", None), np.array(position_m, float)))
+        real(self, position_m, orientation_xyzw)
+
+    monkeypatch.setattr(SimHand, "set_mount", record)
+    real_tick = ServiceEpisode.step_tick
+
+    def tick(self, phase, mount_at=None):
+        self.phase_now = phase.value
+        return real_tick(self, phase, mount_at)
+
+    monkeypatch.setattr(ServiceEpisode, "step_tick", tick)
+    plan = {
+        "command": "the egg to the human",
+        "calls": [
+            {"name": "visual_locate", "object": "egg"},
+            {"name": "approach", "object": "egg"},
+            {"name": "pick", "object": "egg"},
+            {"name": "approach", "target": "human"},
+        ],
+    }
+    try:
+        r = ep.execute(plan)
+    finally:
+        ep.world.close()
+    steps = {s.call: s for s in r.steps}
+    carry = np.array([m for phase, m in mounts if phase == "carry"])
+    assert len(carry) > 100
+    # every physics step moves the hand a little (the base's 0.25 m/s, smoothstep peak 1.5x),
+    # never a whole tick's stretch at once
+    step_m = np.linalg.norm(np.diff(carry, axis=0), axis=1)
+    dt_s = ep.world.config.dt_s
+    assert step_m.max() <= 1.5 * ep.room.base_carry_speed_m_s * dt_s * 1.05
+    assert steps["approach(human)"].success, steps["approach(human)"].detail

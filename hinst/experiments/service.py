@@ -347,17 +347,28 @@ class ServiceEpisode(PickupEpisode):
         k = 0
         waited = 0
         cmd = None
+
+        def base_at(s: float) -> np.ndarray:
+            return start + (end - start) * (s * s * (3 - 2 * s))
+
         while k < ticks and waited < round(c.max_wait_s / c.tick_s):
             moving = not holding or cmd is None or cmd.stable
+            s0 = k / ticks
             if moving:
                 k += 1
             else:
                 waited += 1
-            s = k / ticks
-            self.base_xy = start + (end - start) * (s * s * (3 - 2 * s))
+            s1 = k / ticks
+            self.base_xy = base_at(s1)
             self.world.set_pose(self.base, (*self.base_xy, -0.2))
-            hand = np.array([*self.base_xy, 0.0]) + hand_rel
-            cmd = self._tick(phase, lambda f, h=hand: h)
+
+            # the hand rides on the base along the tick's stretch, every physics step (a jump
+            # of the whole stretch at the tick's first step shook a held egg loose)
+            def hand_at(f, s0=s0, s1=s1):
+                x, y = base_at(s0 + (s1 - s0) * f)
+                return (x + hand_rel[0], y + hand_rel[1], hand_rel[2])
+
+            cmd = self._tick(phase, hand_at)
             if holding and cmd.failed:
                 lost = self.holding
                 self._let_go()
