@@ -296,7 +296,7 @@ def _extent_along_x(view: Located) -> float:
     return 0.5 * (abs(length * math.cos(view.yaw_rad)) + abs(width * math.sin(view.yaw_rad)))
 
 
-def _edge_grasp(view: Located, c: GraspConfig, q_open, q_pinch_open) -> Grasp | None:
+def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open) -> Grasp | None:
     """The flat object's edge grasp: a push towards the table's +x edge while too little of it
     overhangs, then a pinch of the overhang with the squeeze axis vertical (fingers above, the
     thumb below, the palm facing the table from beyond its edge)."""
@@ -385,7 +385,7 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
         q_open, _ = _posture(
             round(span * 1000), round(c.tip_depth_m * 1000), round(c.finger_spread_m * 1000), False
         )
-        return _edge_grasp(view, c, q_open, q_open)
+        return _edge_grasp(view, c, q_open)
     length, width, height = view.extents_m
     x, y = view.position_world_m[0], view.position_world_m[1]
     squeeze_yaw = view.yaw_rad + math.pi / 2  # across the width (the narrow horizontal extent)
