@@ -632,3 +632,29 @@ def test_scorer_on_the_commands_file(graph: TaskGraph) -> None:
     assert totals["parsed_rate"] >= 0.9
     assert totals["executable"] == totals["n_planned"]
     assert graph.to_dict() == load().to_dict()  # scoring never changes the graph
+
+
+def test_the_task_graph_figure_is_drawn_the_same_every_time():
+    """Across processes too: set and dict orders follow the string hash seed, which differs per
+    process unless pinned."""
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import matplotlib; matplotlib.use('Agg')\n"
+        "from hinst.plots import fig6b_task_graph\n"
+        "from hinst.tasks.graph import load\n"
+        "fig = fig6b_task_graph(load(), 'serve_breakfast')\n"
+        "print(sorted((t.get_text(), *(round(v, 6) for v in t.get_position()))"
+        " for t in fig.axes[0].texts))\n"
+    )
+    outs = []
+    for seed in ("1", "2"):
+        env = {**os.environ, "PYTHONHASHSEED": seed}
+        run = subprocess.run(
+            [sys.executable, "-c", code], capture_output=True, text=True, env=env, check=True
+        )
+        outs.append(run.stdout)
+    assert "serve_breakfast" in outs[0]
+    assert outs[0] == outs[1]

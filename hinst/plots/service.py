@@ -29,8 +29,9 @@ def fig6b_task_graph(graph, focus: str | None = "serve_breakfast"):
     objs = [n for n, d in g.nodes(data=True) if d.get("kind") != "task"]
     # the layout starts from the nodes' order: sort them, so every run draws the same picture
     layout_graph = nx.Graph()
-    layout_graph.add_nodes_from(sorted(g.nodes))
-    layout_graph.add_edges_from(sorted(tuple(sorted(e)) for e in g.edges))
+    layout_graph.add_nodes_from(sorted(g.nodes, key=str))
+    edges = {tuple(sorted((u, v), key=str)) for u, v in g.edges()}
+    layout_graph.add_edges_from(sorted(edges, key=str))
     pos = nx.kamada_kawai_layout(layout_graph)
     nx.draw_networkx_nodes(
         g, pos, nodelist=tasks, node_color="#f5cba7", node_size=1700, node_shape="s", ax=ax
