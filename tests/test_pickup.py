@@ -83,3 +83,23 @@ def test_trace_signals_at_contact_slip_and_release(water_cup_run):
     end = thumb.iloc[-5:]
     assert end.pressure_v.mean() == pytest.approx(base_p, abs=0.01)
     assert end.interface_v.mean() == pytest.approx(base_i, abs=0.03)
+
+
+class _OpensInTheCarry(FixedForceController):
+    """The fixed grip, but it believes the object gone as soon as the carry starts (and opens,
+    as a controller does when it feels the object leave)."""
+
+    def update(self, reading):
+        from hinst.instinct import Phase
+
+        cmd = super().update(reading)
+        if reading.phase is Phase.CARRY:
+            return cmd._replace(failed=True, closure=0.0)
+        return cmd
+
+
+def test_a_loss_the_robot_feels_in_the_carry_is_a_drop_in_the_carry(catalog):
+    r, _ = run_pickup(catalog["tennis_ball"], _OpensInTheCarry(FixedForceConfig(0.3)), seed=0)
+    first = r.tries[0]
+    assert first.lift_m > 0.08  # it was lifted, then lost while being carried
+    assert first.outcome == "dropped" and first.phase_lost == "carry"

@@ -481,6 +481,9 @@ class PickupEpisode(Episode):
                         self._lost_in = "disturb"
             if self.watch.crushed or m.failed:
                 self._perceived = m.failed
+                if m.failed and self._lost_in is None:
+                    # the robot felt it go before the judge's 60 ms had passed: it was lost here
+                    self._lost_in = phase.value
                 return True
         return False
 
