@@ -290,7 +290,7 @@ def _fingers_that_reach(
     return (index_ok, True, ring_ok, True)
 
 
-def _extent_along_x(view: Located) -> float:
+def half_extent_along_x(view: Located) -> float:
     """Half the object's footprint along world x (from its length, width and yaw)."""
     length, width, _ = view.extents_m
     return 0.5 * (abs(length * math.cos(view.yaw_rad)) + abs(width * math.sin(view.yaw_rad)))
@@ -301,7 +301,7 @@ def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open) -> Grasp | None:
     overhangs, then a pinch of the overhang with the squeeze axis vertical (fingers above, the
     thumb below, the palm facing the table from beyond its edge)."""
     x, y = view.position_world_m[0], view.position_world_m[1]
-    half_x = _extent_along_x(view)
+    half_x = half_extent_along_x(view)
     front = x + half_x
     overhang = front - c.table_half_m
     thickness = view.extents_m[2]

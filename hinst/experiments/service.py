@@ -47,7 +47,7 @@ import numpy as np
 from hinst.experiments.episode import ObjectWatch
 from hinst.experiments.pickup import PickupConfig, PickupEpisode
 from hinst.geometry import axis_angle_matrix, matrix_from_quaternion, matrix_to_quaternion
-from hinst.grasp import choose_grasp, parked_hand
+from hinst.grasp import choose_grasp, half_extent_along_x, parked_hand
 from hinst.instinct import GripCommand, Phase
 from hinst.objects import ObjectSpec, load_catalog, practice_objects
 from hinst.tooluse import ToolPhase
@@ -348,8 +348,14 @@ class ServiceEpisode(PickupEpisode):
         waited = 0
         cmd = None
 
-        def base_at(s: float) -> np.ndarray:
-            return start + (end - start) * (s * s * (3 - 2 * s))
+        # plain floats: the hand's place is asked for in every physics step
+        sx, sy = (float(v) for v in start)
+        dx, dy = (float(v) for v in end - start)
+        hx, hy, hz = (float(v) for v in hand_rel)
+
+        def base_at(s: float) -> tuple[float, float]:
+            m = s * s * (3 - 2 * s)
+            return sx + dx * m, sy + dy * m
 
         while k < ticks and waited < round(c.max_wait_s / c.tick_s):
             moving = not holding or cmd is None or cmd.stable
@@ -359,14 +365,14 @@ class ServiceEpisode(PickupEpisode):
             else:
                 waited += 1
             s1 = k / ticks
-            self.base_xy = base_at(s1)
+            self.base_xy = np.array(base_at(s1))
             self.world.set_pose(self.base, (*self.base_xy, -0.2))
 
             # the hand rides on the base along the tick's stretch, every physics step (a jump
             # of the whole stretch at the tick's first step shook a held egg loose)
             def hand_at(f, s0=s0, s1=s1):
                 x, y = base_at(s0 + (s1 - s0) * f)
-                return (x + hand_rel[0], y + hand_rel[1], hand_rel[2])
+                return (x + hx, y + hy, hz)
 
             cmd = self._tick(phase, hand_at)
             if holding and cmd.failed:
@@ -392,7 +398,7 @@ class ServiceEpisode(PickupEpisode):
             tool = self.tool
             return (
                 tool is not None
-                and tool._tongs_in_hand()
+                and tool.tongs_in_hand()
                 and (self.in_tongs is None or not tool.carried_lost())
             )
         return self.watch.grip_n > 0.0 and self.world.pose(self.bodies[name])[0][2] > 0.03
@@ -521,10 +527,7 @@ class ServiceEpisode(PickupEpisode):
         loc = self.located.get(obj)
         if loc is None:
             return StepReport(call, False, f"{obj} not located")
-        length, width, _ = loc.extents_m
-        half_x = 0.5 * (
-            abs(length * math.cos(loc.yaw_rad)) + abs(width * math.sin(loc.yaw_rad))
-        )  # across the pads (world x)
+        half_x = half_extent_along_x(loc)  # across the pads (world x)
         failure = self._tool_run(tool, tool.pick_with_tongs, np.array(loc.position_world_m), half_x)
         if failure is not None:
             return self._tool_failed(call, failure)

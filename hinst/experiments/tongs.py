@@ -352,7 +352,7 @@ class TongsEpisode(Episode):
                     pad_a > 0.0 and pad_b > 0.0,
                     pad_force,
                     dent,
-                    self._tongs_in_hand(),
+                    self.tongs_in_hand(),
                     self.hand_force,
                     w.pose(self.obj)[0][2],
                 )
@@ -363,7 +363,7 @@ class TongsEpisode(Episode):
         return self.move(phase, goal, duration_s, gated=False, whole_ticks=True)
 
     # -- ground truth ------------------------------------------------------------------------
-    def _tongs_in_hand(self) -> bool:
+    def tongs_in_hand(self) -> bool:
         if self.rack.holding or self.hinge_offset is None:
             return self.hand_force > 0.0
         hinge = np.array(self.tongs.hinge_pose()[0])
@@ -376,7 +376,7 @@ class TongsEpisode(Episode):
         lost = 0
         for _ in range(max(1, round(duration_s / self.config.tick_s))):
             self.step_tick(phase)
-            lost = lost + 1 if not self._tongs_in_hand() else 0
+            lost = lost + 1 if not self.tongs_in_hand() else 0
             if lost >= 3:
                 return False
         return True
@@ -476,14 +476,14 @@ class TongsEpisode(Episode):
         above = aim_m + np.array([0.0, 0.0, c.above_object_m]) - pads
         self._go(P.CARRY, above, c.carry_s)
         self._go(P.CARRY, aim_m - pads, c.lower_s)
-        if not self._tongs_in_hand():
+        if not self.tongs_in_hand():
             return "tongs_dropped"
         self.wait(P.SQUEEZE, c.squeeze_timeout_s, until=lambda m: m.stable)
         lift_goal = self.hand.position_m + np.array([0.0, 0.0, c.lift_height_m])
         self._go(P.LIFT, lift_goal, c.lift_s)
         if self.crushed:
             return "object_crushed"
-        if not self._tongs_in_hand():
+        if not self.tongs_in_hand():
             return "tongs_dropped"
         if self._object_pos()[2] - self._obj0[2] < c.picked_rise_m:
             return "object_not_gripped"
@@ -518,12 +518,12 @@ class TongsEpisode(Episode):
         self.move_over(tray_aim_m[:2])
         tray_c = self.tray_config
         place_z = tray_c.floor_top_m + object_height_m / 2 + c.place_clearance_m
-        if self._tongs_in_hand() and not self.carried_lost():
+        if self.tongs_in_hand() and not self.carried_lost():
             place = np.array([tray_aim_m[0], tray_aim_m[1], place_z + tray_aim_m[2]])
             self._go(P.MOVE, place - self.carried, c.place_s)
         if self.crushed:
             return "object_crushed"
-        if not self._tongs_in_hand():
+        if not self.tongs_in_hand():
             return "tongs_dropped"
         if self.carried_lost() or self.pad_force <= 0.0:
             return "object_dropped"
