@@ -291,9 +291,14 @@ def _fingers_that_reach(
 
 
 def half_extent_along_x(view: Located) -> float:
-    """Half the object's footprint along world x (from its length, width and yaw)."""
+    """Half the object's footprint along world x (from its length, width and yaw): a box's
+    footprint if its top is flat, else an ellipse's (a round lump's yaw is ill-defined, and a
+    box turned by it would be up to 41 % too wide)."""
     length, width, _ = view.extents_m
-    return 0.5 * (abs(length * math.cos(view.yaw_rad)) + abs(width * math.sin(view.yaw_rad)))
+    c, s = math.cos(view.yaw_rad), math.sin(view.yaw_rad)
+    if view.flat_top:
+        return 0.5 * (abs(length * c) + abs(width * s))
+    return 0.5 * math.hypot(length * c, width * s)
 
 
 def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open) -> Grasp | None:

@@ -213,12 +213,6 @@ def test_instinct_picks_the_lemon_every_time_with_the_tongs_kept(instinct_runs):
         assert r.kp_tool_nm_per_rad < r.kp_contact_nm_per_rad
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap: with the thresholds calibrated on perceived grasps (Uthresh1 21 mV) the "
-    "instinct opens the tongs to its release criterion but the lemon stays between the pads "
-    "in every seed (0 of 4; 2 of 5 at the issue-10 commit, 12 mV)",
-)
 def test_instinct_releases_the_lemon_with_the_tongs_kept(instinct_runs):
     released = [r for r, _ in instinct_runs if r.success]
     assert released, [r.failure for r, _ in instinct_runs]
@@ -295,3 +289,28 @@ def test_calibration_runs_give_the_default_thresholds():
     default = CriterionConfig()
     assert fit.config.rise_v_per_rad == pytest.approx(default.rise_v_per_rad, rel=0.02)
     assert fit.config.fall_v_per_rad == pytest.approx(default.fall_v_per_rad, rel=0.02)
+
+
+def test_the_robot_aims_the_tongs_where_its_camera_sees_the_lemon(monkeypatch):
+    """The tongs scene plans from its RGB-D frame: the lemon is located a few millimetres
+    from where it is (the judge records how far), and if the camera saw it 5 cm away the
+    pads would come down there and grip nothing."""
+    import dataclasses
+
+    from hinst.experiments.tongs import TongsEpisode
+
+    result, _ = run_tongs(ScriptedToolPolicy(), lemon(), seed=0)
+    assert set(result.locating_error_mm) == {"squeeze", "release"}
+    assert 0.0 < result.locating_error_mm["squeeze"] < 10.0
+
+    look = TongsEpisode.look
+
+    def seen_elsewhere(self):
+        obj, tray = look(self)
+        x, y, z = obj.position_world_m
+        return dataclasses.replace(obj, position_world_m=(x, y + 0.05, z)), tray
+
+    monkeypatch.setattr(TongsEpisode, "look", seen_elsewhere)
+    moved, _ = run_tongs(ScriptedToolPolicy(), lemon(), seed=0)
+    assert moved.picked_tongs and not moved.picked_object, moved.failure
+    assert moved.failure == "object_not_gripped"

@@ -378,38 +378,8 @@ class TeachingRun:
         return d
 
 
-def locating_errors(
-    spec: ObjectSpec, scene: Scene | None = None, seed: int | None = None
-) -> dict[str, np.ndarray]:
-    """Where the RGB-D camera locates the object and the tray, minus where they are; with
-    ``seed``, from a frame with the camera's depth noise (:class:`hinst.perception.DepthNoise`)
-    drawn for that seed, so each demonstration or trial has its own errors."""
-    from hinst.perception import DepthNoise, add_depth_noise, locate_object
-    from hinst.sim.bodies import build_object
-    from hinst.sim.rgbd import render
-    from hinst.sim.tools import TrayConfig, build_tray
-    from hinst.sim.world import World
-
-    scene = scene or Scene()
-    t = scene.task
-    with World() as w:
-        obj = build_object(w, spec, t.object_xy_m)
-        tray_cfg = t.tray or TrayConfig()
-        tray = build_tray(w, t.tray_xy_m, tray_cfg)
-        frame = render(w)
-        if seed is not None:
-            frame = add_depth_noise(frame, DepthNoise(), np.random.default_rng(seed))
-        out = {}
-        for name, body in (("squeeze", obj), ("release", tray)):
-            loc = locate_object(frame, body, name=name)
-            true = np.array(w.pose(body)[0])
-            err = np.array(loc.position_world_m) - true
-            err[2] = 0.0  # heights come from the grasp plan (the table and tray are known)
-            out[name] = err
-    return out
-
-
-def _record(mode, spec, seed, result, errors, frames=0, observed=0, skill=None) -> TeachingRun:
+def _record(mode, spec, seed, result, error_mm, frames=0, observed=0, skill=None) -> TeachingRun:
+    """The run's record; ``error_mm``: how far off (mm) the key points were."""
     return TeachingRun(
         mode,
         spec.name,
@@ -420,18 +390,8 @@ def _record(mode, spec, seed, result, errors, frames=0, observed=0, skill=None) 
         result.failure,
         frames,
         observed,
-        {k: round(1000 * float(np.linalg.norm(v)), 1) for k, v in errors.items()},
+        dict(error_mm),
         skill,
-    )
-
-
-def _task_with_errors(errors: dict[str, np.ndarray], base: TongsTaskConfig) -> TongsTaskConfig:
-    z = np.zeros(3)
-    return replace(
-        base,
-        grasp_error_m=tuple(float(v) for v in errors.get("grasp_tool", z)),
-        object_error_m=tuple(float(v) for v in errors.get("squeeze", z)),
-        tray_error_m=tuple(float(v) for v in errors.get("release", z)),
     )
 
 
@@ -449,7 +409,6 @@ def teach(
     spec = spec or lemon()
     scene = scene or Scene()
     demo = demonstrate(spec, seed, noise, scene)
-    task = _task_with_errors(locating_errors(spec, scene, seed), scene.task)
     seen = {k.name for k in demo.key_points}
     missing = [n for n in ("grasp_tool", "squeeze", "release") if n not in seen]
     # VHT: at each key gesture the instinct sets the grip; the forceful gesture (the squeeze key
@@ -459,7 +418,7 @@ def teach(
         if mode == "VT"
         else instinct_policy(squeeze_through_tool="squeeze" in seen)
     )
-    result, trace = run_tongs(policy, spec, seed=seed, config=task)
+    result, trace = run_tongs(policy, spec, seed=seed, config=scene.task)
     found = policy.experience()
     learned = {
         name: found[key]
@@ -484,8 +443,9 @@ def teach(
         notes=f"taught on {spec.name}, demonstration seed {seed}"
         + (f"; the camera never saw the key point(s) {missing}" if missing else ""),
     )
+    demo_error_mm = {k: round(1000 * float(np.linalg.norm(v)), 1) for k, v in demo.errors_m.items()}
     return _record(
-        mode, spec, seed, result, demo.errors_m, demo.frames, demo.observed_frames, skill
+        mode, spec, seed, result, demo_error_mm, demo.frames, demo.observed_frames, skill
     )
 
 
@@ -534,8 +494,6 @@ def practice(
             f"skill {skill.name} lacks the key point(s) {sorted(missing)}: "
             "the demonstration never showed those gestures; teach it again"
         )
-    errors = locating_errors(spec, scene, seed)
-    task = _task_with_errors(errors, scene.task)
     learned = skill.learned
     if mode == "VP":
         tool = learned.get("tool_kp_nm_per_rad", learned.get("vt_tool_kp_nm_per_rad", 0.1))
@@ -554,8 +512,8 @@ def practice(
         )
     else:
         policy = skill_policy(skill)
-    result, _ = run_tongs(policy, spec, seed=seed, config=task)
-    return _record(mode, spec, seed, result, errors)
+    result, _ = run_tongs(policy, spec, seed=seed, config=scene.task)
+    return _record(mode, spec, seed, result, result.locating_error_mm)
 
 
 def skill_policy(skill: Skill):

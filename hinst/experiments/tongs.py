@@ -20,7 +20,10 @@ The finger postures are :func:`hinst.tool_postures.tool_postures`. The steps are
 :meth:`~TongsEpisode.move_over`, :meth:`~TongsEpisode.release_onto`) that take where the robot
 believes the object and the tray are; :meth:`TongsEpisode.in_world` runs them in another
 episode's world with its hand (the room's breakfast, :mod:`hinst.experiments.service`). Here
-in the tongs scene the robot aims at the true places plus the task's locating errors.
+in the tongs scene the robot first looks at the table (:meth:`TongsEpisode.look`: one RGB-D
+frame with the camera's depth noise) and aims where it locates the object and the tray, with the
+object's width and height as the camera sees them; the truth only judges (and records how far
+off the locating was).
 
 Outcomes are judged from the simulation only: the tongs are *in the hand* while the hand touches
 them and their hinge stays within 4 cm of where the grasp put it; the object is *picked* if it
@@ -40,10 +43,11 @@ import numpy as np
 import pandas as pd
 
 from hinst.experiments.episode import Episode
-from hinst.grasp import hand_orientation
+from hinst.grasp import half_extent_along_x, hand_orientation
 from hinst.hand_model import TIP_RADIUS_M
 from hinst.instinct import GripCommand
 from hinst.objects import ObjectSpec, practice_objects
+from hinst.perception import DepthNoise, Located, LocateError, add_depth_noise, locate_object
 from hinst.sensor import SensorConfig, TactileSensor
 from hinst.tool_policies import ToolPolicy
 from hinst.tool_postures import tool_postures
@@ -60,6 +64,7 @@ FAILURE_MODES = (
     "object_dropped",
     "not_released",
     "missed_tray",
+    "not_seen",
 )
 
 
@@ -107,11 +112,11 @@ class TongsTaskConfig:
     in_hand_distance_m: float = 0.04
     lost_distance_m: float = 0.03  # the object moved this far in the tongs: dropped
     picked_rise_m: float = 0.05
-    # where the robot puts its hand/tool differs from the ideal by these (world frame, metres):
-    # taught from a demonstration, they are the errors of the key points seen by the camera
-    grasp_error_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    object_error_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    tray_error_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    # the robot's RGB-D camera, which locates the object and the tray before the task
+    camera_position_m: tuple[float, float, float] = (-0.5, 0.0, 0.9)
+    camera_target_m: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    depth_noise: DepthNoise = DepthNoise()
+    top_quantile: float = 0.99  # the object's top: this quantile of its points' heights
     tongs: TongsConfig | None = None  # default TongsConfig()
     tray: TrayConfig | None = None  # default TrayConfig()
     sensor: SensorConfig = SensorConfig()
@@ -132,6 +137,9 @@ class TongsResult:
     kp_release_nm_per_rad: float | None = None
     peak_pad_force_n: float = 0.0
     peak_dent_m: float = 0.0  # the deepest a pad pressed into the object
+    # how far (mm, on the table's plane) the camera located the object ("squeeze") and the
+    # tray ("release") from where they were: recorded by the judge, never used by the robot
+    locating_error_mm: dict[str, float] = field(default_factory=dict)
     events: list[tuple[float, str, int]] = field(default_factory=list)
 
     @property
@@ -213,7 +221,7 @@ class TongsEpisode(Episode):
         self.target = self.tongs.body
         self.rack = Rack(self.tongs)
         self.sensor = TactileSensor(c.sensor, seed=int(self.rng.integers(2**31)))
-        start, quat = self._tool_grasp(np.array(c.rack_hinge_m) + np.array(c.grasp_error_m))
+        start, quat = self._tool_grasp(np.array(c.rack_hinge_m))
         self.hand = SimHand(w, start, quat, np.array(self.q_ref))
         self.hand.set_opposition(3)
 
@@ -253,6 +261,7 @@ class TongsEpisode(Episode):
         self.peak_pad_force = 0.0
         self.peak_dent = 0.0
         self.crushed = False
+        self.locating_error_mm: dict[str, float] = {}
         self.hinge_offset: np.ndarray | None = None
         self.policy.reset()
         self.observer = PressureAngleCriterion(self.criterion_config, stiff=True)
@@ -407,6 +416,7 @@ class TongsEpisode(Episode):
             kp_release_nm_per_rad=learned.get("kp_release_nm_per_rad"),
             peak_pad_force_n=round(self.peak_pad_force, 3),
             peak_dent_m=round(self.peak_dent, 5),
+            locating_error_mm=dict(self.locating_error_mm),
             events=list(self.events),
         )
 
@@ -423,21 +433,42 @@ class TongsEpisode(Episode):
     def trace(self) -> pd.DataFrame:
         return pd.DataFrame(self.rows, columns=list(TRACE_COLUMNS))
 
+    def look(self) -> tuple[Located, Located]:
+        """The object and the tray located in one RGB-D frame from the robot's camera, with
+        the camera's depth noise; the judge records how far off each is (on the table's
+        plane, ``locating_error_mm``)."""
+        from hinst.sim.rgbd import RGBDCamera, render
+
+        c = self.config
+        camera = RGBDCamera(position_m=c.camera_position_m, target_m=c.camera_target_m)
+        frame = add_depth_noise(render(self.world, camera), c.depth_noise, self.rng)
+        seen = (
+            locate_object(frame, self.obj, name=self.spec.name, top_quantile=c.top_quantile),
+            locate_object(frame, self.tray, name="tray", top_quantile=c.top_quantile),
+        )
+        for key, body, loc in (("squeeze", self.obj, seen[0]), ("release", self.tray, seen[1])):
+            off = np.array(loc.position_world_m[:2]) - np.array(self.world.pose(body)[0][:2])
+            self.locating_error_mm[key] = round(1000 * float(np.linalg.norm(off)), 1)
+        return seen
+
     def _task(self) -> tuple[bool, bool, bool, str | None]:
         """The whole task in the tongs scene: (picked the tongs, picked the object, released it,
-        the failure). The robot aims at the object and the tray where it believes they are:
-        their true places plus the task's locating errors (taught: the demonstration's)."""
+        the failure). The robot aims at the object and the tray where its camera locates them,
+        with the object's half width across the pads and its height as seen."""
         c = self.config
         self.wait(ToolPhase.APPROACH, c.settle_s)
+        try:
+            obj, tray = self.look()
+        except LocateError:
+            return False, False, False, "not_seen"
         failure = self.take_tongs()
         if failure:
             return False, False, False, failure
-        aim = self._object_pos() + np.array(c.object_error_m)
-        failure = self.pick_with_tongs(aim, self.spec.extents_m[0] / 2)
+        failure = self.pick_with_tongs(np.array(obj.position_world_m), half_extent_along_x(obj))
         if failure:
             return True, False, False, failure
-        tray_aim = np.array([*c.tray_xy_m, 0.0]) + np.array(c.tray_error_m)
-        failure = self.release_onto(tray_aim, self.spec.extents_m[2], c.tray_xy_m)
+        tray_aim = np.array([tray.position_world_m[0], tray.position_world_m[1], 0.0])
+        failure = self.release_onto(tray_aim, obj.top_z_m, c.tray_xy_m)
         if failure:
             return True, failure != "object_crushed", False, failure
         return True, True, True, None
