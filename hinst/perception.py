@@ -112,19 +112,23 @@ class DepthImage:
     segmentation: np.ndarray  # (H, W) body ids, -1 = background
     intrinsics: np.ndarray  # OpenCV 3x3 K
     world_from_camera: np.ndarray  # 4x4: OpenCV camera coordinates -> world
+    link_index: np.ndarray | None = None  # (H, W) each pixel's link (-1 = base), if rendered
 
 
 def _as_depth_image(frame_or_arrays: object) -> DepthImage:
     names = ("depth_m", "segmentation", "intrinsics", "world_from_camera")
     if isinstance(frame_or_arrays, DepthImage):
         return frame_or_arrays
+    links = None
     if all(hasattr(frame_or_arrays, n) for n in names):
         values = [getattr(frame_or_arrays, n) for n in names]
+        links = getattr(frame_or_arrays, "link_index", None)
     elif isinstance(frame_or_arrays, Mapping):
         missing = [n for n in names if n not in frame_or_arrays]
         if missing:
             raise TypeError(f"frame arrays lack {missing}")
         values = [frame_or_arrays[n] for n in names]
+        links = frame_or_arrays.get("link_index")
     elif isinstance(frame_or_arrays, Sequence) and len(frame_or_arrays) == 4:
         values = list(frame_or_arrays)
     else:
@@ -139,7 +143,9 @@ def _as_depth_image(frame_or_arrays: object) -> DepthImage:
         raise ValueError(
             f"intrinsics must be 3x3 and world_from_camera 4x4, got {k.shape}, {t.shape}"
         )
-    return DepthImage(depth.astype(float), seg, k.astype(float), t.astype(float))
+    if links is not None and np.shape(links) != depth.shape:
+        raise ValueError(f"link_index {np.shape(links)} must be the depth's shape {depth.shape}")
+    return DepthImage(depth.astype(float), seg, k.astype(float), t.astype(float), links)
 
 
 # ------------------------------------------------------------------------------------ geometry
@@ -294,7 +300,7 @@ def add_depth_noise(
     t = img.world_from_camera.copy()
     t[0, 3] += bias[0]
     t[1, 3] += bias[1]
-    return DepthImage(depth, img.segmentation, img.intrinsics, t)
+    return DepthImage(depth, img.segmentation, img.intrinsics, t, img.link_index)
 
 
 def estimate_table_z(frame_or_arrays: object, table_body_id: int) -> float:
@@ -317,6 +323,19 @@ def top_centre(frame_or_arrays: object, body_id: int, band_m: float = 0.004) -> 
         raise LocateError(f"body {body_id}", "it is not visible in the frame")
     pts = unproject(img.depth_m, img.intrinsics, img.world_from_camera, u, v)
     return pts[pts[:, 2] > pts[:, 2].max() - band_m].mean(axis=0)
+
+
+def link_centroid(frame_or_arrays: object, body_id: int, link_index: int) -> np.ndarray:
+    """Mean world point of the visible pixels of one link of ``body_id`` (a part of a tool,
+    such as a pad of the tongs). The frame must carry ``link_index`` (rendered with links)."""
+    img = _as_depth_image(frame_or_arrays)
+    if img.link_index is None:
+        raise ValueError("the frame has no link_index: render it with links=True")
+    mask = (img.segmentation == body_id) & (img.link_index == link_index)
+    v, u = np.nonzero(mask & np.isfinite(img.depth_m))
+    if len(u) == 0:
+        raise LocateError(f"link {link_index} of body {body_id}", "it is not visible in the frame")
+    return unproject(img.depth_m, img.intrinsics, img.world_from_camera, u, v).mean(axis=0)
 
 
 # ------------------------------------------------------------------------------------ locating

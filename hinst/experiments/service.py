@@ -246,11 +246,17 @@ class ServiceEpisode(PickupEpisode):
         from hinst.perception import add_depth_noise
         from hinst.sim.rgbd import RGBDCamera, render
 
+        position, target = self._camera_pose(ahead_m)
+        cam = RGBDCamera(position_m=position, target_m=target)
+        return add_depth_noise(render(self.world, cam), self.config.depth_noise, self.rng)
+
+    def _camera_pose(self, ahead_m: float | None = None) -> tuple[tuple, tuple]:
+        """The base camera's place and the point it looks at (world, metres): the robot's
+        table, or ``ahead_m`` ahead of the base."""
         x, y = (float(v) for v in self.base_xy)
         cam_pos = np.array([x, y, 0.0]) + np.array(self.room.camera_offset_m)
         target = (0.0, 0.0, 0.0) if ahead_m is None else (x + ahead_m, y, 0.0)
-        cam = RGBDCamera(position_m=tuple(cam_pos), target_m=target)
-        return add_depth_noise(render(self.world, cam), self.config.depth_noise, self.rng)
+        return tuple(float(v) for v in cam_pos), target
 
     def _look(self, body: int, name: str):
         """``name``'s body located in a fresh frame (returns it and the frame); a place (the
@@ -502,8 +508,10 @@ class ServiceEpisode(PickupEpisode):
         return StepReport(call, True, "tongs taken off their holder and held")
 
     def _tool_run(self, tool, step, *args):
-        """One of the tongs episode's steps, on the room's clock; the tongs' trace is kept."""
+        """One of the tongs episode's steps, on the room's clock and with the base camera's
+        pose now; the tongs' trace is kept."""
         tool.t = self.t
+        tool.camera_pose_m = self._camera_pose()
         out = step(*args)
         self.t = tool.t
         self.tongs_trace = tool.trace()

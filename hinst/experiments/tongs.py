@@ -36,6 +36,7 @@ limit: a crushed object was not picked), ``object_not_gripped`` (not lifted), ``
 
 from __future__ import annotations
 
+import math
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -44,10 +45,17 @@ import pandas as pd
 
 from hinst.experiments.episode import Episode
 from hinst.grasp import half_extent_along_x, hand_orientation
-from hinst.hand_model import TIP_RADIUS_M
+from hinst.hand_model import TIP_RADIUS_M, forward_kinematics
 from hinst.instinct import GripCommand
 from hinst.objects import ObjectSpec, practice_objects
-from hinst.perception import DepthNoise, Located, LocateError, add_depth_noise, locate_object
+from hinst.perception import (
+    DepthNoise,
+    Located,
+    LocateError,
+    add_depth_noise,
+    link_centroid,
+    locate_object,
+)
 from hinst.sensor import SensorConfig, TactileSensor
 from hinst.tool_policies import ToolPolicy
 from hinst.tool_postures import tool_postures
@@ -137,8 +145,9 @@ class TongsResult:
     kp_release_nm_per_rad: float | None = None
     peak_pad_force_n: float = 0.0
     peak_dent_m: float = 0.0  # the deepest a pad pressed into the object
-    # how far (mm, on the table's plane) the camera located the object ("squeeze") and the
-    # tray ("release") from where they were: recorded by the judge, never used by the robot
+    # how far (mm) the camera located the object ("squeeze") and the tray ("release") from
+    # where they were, on the table's plane, and the pads' faces ("pads", the farther one):
+    # recorded by the judge, never used by the robot
     locating_error_mm: dict[str, float] = field(default_factory=dict)
     events: list[tuple[float, str, int]] = field(default_factory=list)
 
@@ -200,6 +209,9 @@ class TongsEpisode(Episode):
         self._world = world
         self.trace_on = trace
         self.rows: list[tuple] = []
+        # where the robot's RGB-D camera is and looks (world, metres): the scene's; a room
+        # that runs the steps sets its own camera's pose before each
+        self.camera_pose_m = (self.config.camera_position_m, self.config.camera_target_m)
 
     # -- set-up --------------------------------------------------------------------------------
     def _build(self) -> None:
@@ -390,9 +402,37 @@ class TongsEpisode(Episode):
                 return False
         return True
 
-    def _pad_faces(self) -> tuple[np.ndarray, np.ndarray]:
-        """World positions of the centres of the two pads' inner faces (arm "a", arm "b")."""
-        return self.tongs.pad_faces_m()
+    def sense_pads(self) -> tuple[np.ndarray, np.ndarray]:
+        """Where the robot believes the centres of the pads' inner faces are (arm "a", arm
+        "b"), from what it feels and sees while it holds the tongs:
+
+        * pad "b": arm "b" lies along the index, middle and ring fingertips (their places
+          from the hand's pose and its joint readings, through the hand's kinematics), which
+          gives that arm's angle and, with the tongs' make, its pad
+          (:func:`pad_from_fingertips`);
+        * pad "a", on the thumb's arm: the centroid of its visible points in one RGB-D frame,
+          moved half the pad's thickness towards pad "b". One thumb contact fixes that arm's
+          angle poorly (1 mm at the thumb is 4 mm at the pad), and the camera, looking along
+          the tongs' closing axis, often sees pad "b" hidden behind arm "a".
+
+        The judge records the farther face's error (``locating_error_mm["pads"]``)."""
+        from hinst.sim.rgbd import RGBDCamera, render
+
+        c, tc = self.config, self.tongs.config
+        q = self.hand.joint_angles()
+        tips = self.hand.position_m + forward_kinematics(self.hand.geometry, q) @ self.R.T
+        thumb, row = tips[3], tips[:3]
+        pad_b = pad_from_fingertips(thumb, row, tc, c.grasp_below_hinge_m)
+        position, target = self.camera_pose_m
+        camera = RGBDCamera(position_m=tuple(position), target_m=tuple(target))
+        frame = add_depth_noise(render(self.world, camera, links=True), c.depth_noise, self.rng)
+        seen_a = link_centroid(frame, self.tongs.body, self.tongs.pad_links[0])
+        towards_b = _across(thumb, tips[1])
+        pad_a = seen_a + 0.5 * tc.pad_thickness_m * towards_b
+        true = self.tongs.pad_faces_m()
+        off = max(float(np.linalg.norm(s - t)) for s, t in zip((pad_a, pad_b), true, strict=True))
+        self.locating_error_mm["pads"] = round(1000 * off, 1)
+        return pad_a, pad_b
 
     def _object_pos(self) -> np.ndarray:
         return np.array(self.world.pose(self.obj)[0])
@@ -440,7 +480,8 @@ class TongsEpisode(Episode):
         from hinst.sim.rgbd import RGBDCamera, render
 
         c = self.config
-        camera = RGBDCamera(position_m=c.camera_position_m, target_m=c.camera_target_m)
+        position, target = self.camera_pose_m
+        camera = RGBDCamera(position_m=tuple(position), target_m=tuple(target))
         frame = add_depth_noise(render(self.world, camera), c.depth_noise, self.rng)
         seen = (
             locate_object(frame, self.obj, name=self.spec.name, top_quantile=c.top_quantile),
@@ -498,7 +539,10 @@ class TongsEpisode(Episode):
         P = ToolPhase
         # the thumb holds arm "a" still and the fingers close arm "b": put the object near
         # pad "a" (straddle_gap from it), not midway
-        pad_a, pad_b = self._pad_faces()
+        try:
+            pad_a, pad_b = self.sense_pads()
+        except LocateError:
+            return "not_seen"
         towards_b = (pad_b - pad_a) / np.linalg.norm(pad_b - pad_a)
         pads = pad_a + (c.straddle_gap_m + half_width_m) * towards_b - self.hand.position_m
         self._obj0 = self._object_pos()  # the judge's reference for the rise
@@ -576,6 +620,44 @@ class TongsEpisode(Episode):
         if not inside or pos[2] < tray_c.floor_top_m:
             return "missed_tray"
         return None
+
+
+def _across(thumb_m: np.ndarray, finger_m: np.ndarray) -> np.ndarray:
+    """The tongs' closing axis (horizontal, from the thumb's arm "a" to arm "b")."""
+    u = np.asarray(finger_m, float) - np.asarray(thumb_m, float)
+    u[2] = 0.0
+    return u / np.linalg.norm(u)
+
+
+def pad_from_fingertips(
+    thumb_m: np.ndarray, row_m: np.ndarray, tongs: TongsConfig, below_hinge_m: float
+) -> np.ndarray:
+    """The centre of pad "b"'s inner face (world) from the fingertip centres that hold arm
+    "b" (``row_m``: index, middle, ring) and the thumb's on arm "a".
+
+    The tips touch the arm's outer face, one tip radius outside it. On tongs hanging from
+    their hinge, that face runs ``w cos h + d sin h`` from the hinge's vertical plane at
+    depth ``d`` below it (``w``: the hinge gap plus the arm's thickness; ``h``: the arm's
+    angle from the vertical; :meth:`TongsConfig.outer_width_m`), so a line through the three
+    tips gives ``h`` (its slope is ``sin h``) and the hinge's plane; the hinge is
+    ``below_hinge_m`` above the thumb and the middle finger, where the grasp put them. The pad
+    sits on the arm as the tongs are made (:meth:`TongsConfig.pad_face_local_m`)."""
+    row = np.asarray(row_m, float)
+    thumb = np.asarray(thumb_m, float)
+    u = _across(thumb, row[1])
+    hinge_z = 0.5 * (thumb[2] + row[1][2]) + below_hinge_m
+    depth = hinge_z - row[:, 2]
+    face = row @ u - TIP_RADIUS_M
+    slope, at_hinge = np.polyfit(depth, face, 1)
+    h = math.asin(float(np.clip(slope, -1.0, 1.0)))
+    plane = at_hinge - (tongs.hinge_gap_m + tongs.arm_thickness_m) * math.cos(h)
+    x, z = tongs.pad_face_local_m()
+    across = -(x * math.cos(h) + z * math.sin(h))  # the face's distance from the hinge's plane
+    down = z * math.cos(h) - x * math.sin(h)
+    centre = row.mean(axis=0)
+    pad = centre - (centre @ u) * u + (plane + across) * u
+    pad[2] = hinge_z + down
+    return pad
 
 
 def run_tongs(

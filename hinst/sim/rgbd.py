@@ -122,6 +122,7 @@ class RGBDFrame:
     projection_matrix: np.ndarray  # 4x4 OpenGL eye -> clip
     intrinsics: np.ndarray  # 3x3 OpenCV K
     camera: RGBDCamera
+    link_index: np.ndarray | None = None  # int32 (H, W): each pixel's link (-1 = base), if asked
     world_from_camera: np.ndarray = field(init=False)  # 4x4 OpenCV camera -> world
 
     def __post_init__(self) -> None:
@@ -154,12 +155,14 @@ def depth_buffer_to_m(buffer: np.ndarray, near_m: float, far_m: float) -> np.nda
     return np.where(d >= 1.0, np.inf, z)
 
 
-def render(world: World, camera: RGBDCamera | None = None) -> RGBDFrame:
-    """Capture colour, depth and segmentation of ``world`` with ``camera`` (default pose)."""
+def render(world: World, camera: RGBDCamera | None = None, links: bool = False) -> RGBDFrame:
+    """Capture colour, depth and segmentation of ``world`` with ``camera`` (default pose);
+    ``links``: also which link of its body each pixel shows (``link_index``)."""
     cam = camera or RGBDCamera()
     view = cam.view_matrix()
     proj = cam.projection_matrix()
     w, h = cam.width_px, cam.height_px
+    extra = {"flags": p.ER_SEGMENTATION_MASK_OBJECT_AND_LINKINDEX} if links else {}
     _, _, rgba, depth, seg = p.getCameraImage(
         w,
         h,
@@ -167,15 +170,21 @@ def render(world: World, camera: RGBDCamera | None = None) -> RGBDFrame:
         proj.T.ravel().tolist(),
         renderer=p.ER_TINY_RENDERER,
         physicsClientId=world.client,
+        **extra,
     )
     rgb = np.reshape(np.asarray(rgba, dtype=np.uint8), (h, w, 4))[:, :, :3].copy()
     depth_m = depth_buffer_to_m(
         np.reshape(np.asarray(depth, dtype=float), (h, w)), cam.near_m, cam.far_m
     )
     segmentation = np.reshape(np.asarray(seg, dtype=np.int32), (h, w))
+    link_index = None
+    if links:  # pybullet packs (link + 1) above the body's id, in the top byte
+        hit = segmentation >= 0
+        link_index = np.where(hit, (segmentation >> 24) - 1, -1).astype(np.int32)
+        segmentation = np.where(hit, segmentation & 0xFFFFFF, -1).astype(np.int32)
     # TinyRenderer clears the buffer to just under 1 (reads ~far): mark "nothing hit" by the mask
     depth_m[segmentation < 0] = np.inf
-    return RGBDFrame(rgb, depth_m, segmentation, view, proj, cam.intrinsics, cam)
+    return RGBDFrame(rgb, depth_m, segmentation, view, proj, cam.intrinsics, cam, link_index)
 
 
 def pixel_to_world(frame: RGBDFrame, u: int, v: int) -> tuple[float, float, float]:
