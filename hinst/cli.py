@@ -375,6 +375,7 @@ def _steps_json(run) -> dict:
         "steps": [{"name": n, "success": bool(ok)} for n, ok in zip(STEP_NAMES, done, strict=True)],
         "success": bool(done[2]),
         "failure": run.failure,
+        "sensed_error_mm": run.sensed_error_mm,
     }
 
 

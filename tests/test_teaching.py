@@ -65,6 +65,8 @@ def test_vht_keeps_the_tongs_and_vt_drops_them_at_release(tmp_path):
     assert vht.failure in (None, "not_released")  # the tongs stay in the hand
     assert (vt.picked_tongs, vt.picked_object) == (True, True)
     assert not vt.released and vt.failure == "tongs_dropped"
+    row = vht.row()  # the demonstration's key-point error and the robot's own sensing error
+    assert row["squeeze_error_mm"] > 0 and 0 < row["sensed_pads_error_mm"] < 20
     rates = step_rates([vht, vt])
     assert rates.loc["VHT", "pick object with tongs"] == 1.0
     # the learned skill round-trips as JSON
@@ -113,6 +115,9 @@ def test_teach_and_practice_on_the_command_line(tmp_path, capsys):
     assert main(["practice", str(vt), "--object", "lemon", "--mode", "vhp", "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["taught_with"] == "VT" and d["steps"][0]["success"] and not d["success"]
+    # the robot's own sensing is recorded beside the outcome (the judge's measure, in mm)
+    assert set(d["sensed_error_mm"]) == {"squeeze", "release", "pads"}
+    assert all(0.0 < v < 20.0 for v in d["sensed_error_mm"].values()), d["sensed_error_mm"]
     # a real video of a hand: key points at its gesture changes, not a tongs skill
     video = tmp_path / "wave.json"
     assert (

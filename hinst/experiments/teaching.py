@@ -347,8 +347,11 @@ class TeachingRun:
     failure: str | None
     frames: int
     observed_frames: int
-    key_error_mm: dict[str, float] = field(default_factory=dict)
+    key_error_mm: dict[str, float] = field(default_factory=dict)  # the demonstration's key points
     skill: Skill | None = None
+    # how far off (mm) the robot's own sensing was: the object and the tray located by its camera
+    # ("squeeze", "release") and the pads of the tongs it holds ("pads"); recorded by the judge
+    sensed_error_mm: dict[str, float] = field(default_factory=dict)
 
     @property
     def steps_done(self) -> tuple[bool, bool, bool]:
@@ -375,11 +378,13 @@ class TeachingRun:
         }
         for name, v in self.key_error_mm.items():
             d[f"{name}_error_mm"] = v
+        for name, v in self.sensed_error_mm.items():
+            d[f"sensed_{name}_error_mm"] = v
         return d
 
 
 def _record(mode, spec, seed, result, error_mm, frames=0, observed=0, skill=None) -> TeachingRun:
-    """The run's record; ``error_mm``: how far off (mm) the key points were."""
+    """The run's record; ``error_mm``: how far off (mm) the demonstration's key points were."""
     return TeachingRun(
         mode,
         spec.name,
@@ -392,6 +397,7 @@ def _record(mode, spec, seed, result, error_mm, frames=0, observed=0, skill=None
         observed,
         dict(error_mm),
         skill,
+        dict(result.locating_error_mm),
     )
 
 
@@ -513,7 +519,7 @@ def practice(
     else:
         policy = skill_policy(skill)
     result, _ = run_tongs(policy, spec, seed=seed, config=scene.task)
-    return _record(mode, spec, seed, result, result.locating_error_mm)
+    return _record(mode, spec, seed, result, {})
 
 
 def skill_policy(skill: Skill):
