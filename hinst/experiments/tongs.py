@@ -31,7 +31,8 @@ rose 5 cm with the tongs; it is *released* if it rests on the tray floor, touchi
 Failure names: ``tongs_not_grasped`` (no stable grasp in time), ``tongs_dropped``,
 ``object_crushed`` (the pads' squeeze, half their summed normal force, passed the object's damage
 limit: a crushed object was not picked), ``object_not_gripped`` (not lifted), ``object_dropped``
-(lost on the way), ``not_released`` (still in the tongs), ``missed_tray``.
+(lost on the way), ``not_released`` (still in the tongs), ``missed_tray``, ``not_seen`` (the
+camera found no pixel of the object, the tray or pad "a").
 """
 
 from __future__ import annotations
