@@ -71,6 +71,10 @@ rows:
     what: teaching with tongs, VHT
     paper: 100 / 100 / 80 %
     notebook: "06"
+  - key: release_by_contact_grip
+    what: VHT runs that picked the lemon, by whether they released it, against the grip their squeeze reached
+    paper: (not in the paper)
+    notebook: "06"
   - key: vhp_after_vht
     what: practice, VHP after VHT (Fig. 5B ii)
     paper: 100 / 93 / 73 %

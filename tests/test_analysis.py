@@ -1,4 +1,5 @@
-"""The push fault's split by the grip's friction against the shove (pure pandas)."""
+"""Pure pandas summaries behind the figures: the push fault split by the grip's friction against
+the shove, and the tongs release split by the grip the squeeze reached."""
 
 import pandas as pd
 import pytest
@@ -41,3 +42,39 @@ def test_the_push_figure_marks_the_shove():
     ax = fig.axes[0]
     assert ax.get_xscale() == "log"
     assert any(line.get_xdata()[0] == 3.0 for line in ax.get_lines())
+
+
+def _teaching_rows() -> pd.DataFrame:
+    rows = [
+        # mode, picked the object, released, grip gain at the contact inflection
+        ("VHT", True, True, 0.15),
+        ("VHT", True, True, 0.17),
+        ("VHT", True, False, 0.21),
+        ("VHT", True, False, 0.20),
+        ("VHT", True, False, 0.22),
+        ("VHT", False, False, None),  # never picked the lemon: left out
+        ("VT", True, False, 1.5),  # another mode: left out
+    ]
+    return pd.DataFrame(
+        rows, columns=["mode", "picked_object", "released", "contact_kp_nm_per_rad"]
+    )
+
+
+def test_the_release_is_split_by_the_grip_the_squeeze_reached():
+    from hinst.experiments.headlines import release_values
+
+    v = release_values(_teaching_rows())["release_by_contact_grip"]
+    assert v["n"] == 5
+    assert v["value"]["released"] == {"n": 2, "median_kp_nm_per_rad": 0.16}
+    assert v["value"]["not_released"] == {"n": 3, "median_kp_nm_per_rad": 0.21}
+    assert "2 released (median 0.160 N m/rad), 3 not released (median 0.210" in v["text"]
+
+
+def test_the_release_figure_shows_each_vht_run_that_picked_the_lemon():
+    from hinst.plots import fig_release_by_contact_grip
+
+    fig = fig_release_by_contact_grip(_teaching_rows())
+    points = [c.get_offsets() for c in fig.axes[0].collections]
+    assert sorted(len(p) for p in points) == [2, 3]  # released, not released
+    xs = sorted(float(x) for p in points for x in p[:, 0])
+    assert xs == pytest.approx([0.15, 0.17, 0.20, 0.21, 0.22])

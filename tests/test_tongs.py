@@ -215,11 +215,12 @@ def test_instinct_picks_the_lemon_every_time_with_the_tongs_kept(instinct_runs):
 
 @pytest.mark.xfail(
     strict=True,
-    reason="known gap: the robot aims from its own estimate of the lemon and of the pads it "
-    "holds (5-8 mm off, recorded by the judge); as the release eases the grip the tongs turn in "
-    "the hand, the fingers' angles change with no fall of pressure, and the criterion reports "
-    "the separation while the lemon is still held (released in 1 of seeds 0-7; 5 of 8 when the "
-    "pads' true places were used)",
+    reason="known gap: aiming from its own estimates (the lemon and the pads 5-8 mm off, as the "
+    "judge records), the release stops at the criterion's first chance, 0.24 s in, with the "
+    "pads still squeezing 2 N: as the grip eases the tongs turn in the hand, and the fingers' "
+    "angle change with little fall of pressure reads as the separation. Released in 0 of seeds "
+    "0-7 with the criterion refitted on the recorded runs (1 of 8 with the previous fit: seed 4, "
+    "whose squeeze met the lemon at a lower grip); 5 of 8 when the pads' true places were used",
 )
 def test_instinct_releases_the_lemon_with_the_tongs_kept(instinct_runs):
     released = [r for r, _ in instinct_runs if r.success]
@@ -329,7 +330,7 @@ def test_pad_b_follows_from_the_fingertips_on_its_arm():
     and so its pad, whatever the closing axis's direction and the hinge's place."""
     import math
 
-    from hinst.experiments.tongs import pad_from_fingertips
+    from hinst.experiments.tongs_sensing import pad_from_fingertips
     from hinst.hand_model import TIP_RADIUS_M
     from hinst.sim.tools import TongsConfig
 

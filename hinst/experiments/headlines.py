@@ -290,6 +290,34 @@ def teaching_values(rates: pd.DataFrame, demos: int) -> dict:
     return {m.lower(): _steps_entry(rates, m, demos) for m in ("VT", "VHT")}
 
 
+def release_values(table: pd.DataFrame, mode: str = "VHT") -> dict:
+    """The ``mode`` runs that picked the object, split by whether they released it: the median
+    grip gain their squeeze reached at the contact inflection (``table``: teaching rows)."""
+    runs = table[(table["mode"] == mode) & table["picked_object"].astype(bool)]
+    runs = runs.dropna(subset=["contact_kp_nm_per_rad"])
+    released = runs[runs["released"].astype(bool)]
+    held = runs[~runs["released"].astype(bool)]
+
+    def median(part: pd.DataFrame) -> float | None:
+        return round(float(part["contact_kp_nm_per_rad"].median()), 3) if len(part) else None
+
+    def said(part: pd.DataFrame, what: str) -> str:
+        m = median(part)
+        return f"{len(part)} {what}" + (f" (median {m:.3f} N m/rad)" if m is not None else "")
+
+    return {
+        "release_by_contact_grip": {
+            "value": {
+                "released": {"n": len(released), "median_kp_nm_per_rad": median(released)},
+                "not_released": {"n": len(held), "median_kp_nm_per_rad": median(held)},
+            },
+            "n": len(runs),
+            "text": f"{mode}, grip gain at the contact inflection: "
+            f"{said(released, 'released')}, {said(held, 'not released')}",
+        }
+    }
+
+
 def practice_values(rates: pd.DataFrame, trials: int) -> dict:
     """Fig. 5B ii: success up to each step of VHP after each teaching mode."""
     return {

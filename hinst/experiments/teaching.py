@@ -352,6 +352,9 @@ class TeachingRun:
     # how far off (mm) the robot's own sensing was: the object and the tray located by its camera
     # ("squeeze", "release") and the pads of the tongs it holds ("pads"); recorded by the judge
     sensed_error_mm: dict[str, float] = field(default_factory=dict)
+    # the grip gain the squeeze reached where the tool met the object (VHT: the contact
+    # inflection; VT: the forceful gesture's grip), None if it never did
+    contact_kp_nm_per_rad: float | None = None
 
     @property
     def steps_done(self) -> tuple[bool, bool, bool]:
@@ -374,6 +377,7 @@ class TeachingRun:
                 "failure",
                 "frames",
                 "observed_frames",
+                "contact_kp_nm_per_rad",
             )
         }
         for name, v in self.key_error_mm.items():
@@ -398,6 +402,7 @@ def _record(mode, spec, seed, result, error_mm, frames=0, observed=0, skill=None
         dict(error_mm),
         skill,
         dict(result.locating_error_mm),
+        result.kp_contact_nm_per_rad,
     )
 
 

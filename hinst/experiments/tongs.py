@@ -37,7 +37,6 @@ camera found no pixel of the object, the tray or pad "a").
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -45,6 +44,7 @@ import numpy as np
 import pandas as pd
 
 from hinst.experiments.episode import Episode
+from hinst.experiments.tongs_sensing import pads_sensed
 from hinst.grasp import half_extent_along_x, hand_orientation
 from hinst.hand_model import TIP_RADIUS_M, forward_kinematics
 from hinst.instinct import GripCommand
@@ -54,7 +54,6 @@ from hinst.perception import (
     Located,
     LocateError,
     add_depth_noise,
-    link_centroid,
     locate_object,
 )
 from hinst.sensor import SensorConfig, TactileSensor
@@ -405,35 +404,30 @@ class TongsEpisode(Episode):
 
     def sense_pads(self) -> tuple[np.ndarray, np.ndarray]:
         """Where the robot believes the centres of the pads' inner faces are (arm "a", arm
-        "b"), from what it feels and sees while it holds the tongs:
-
-        * pad "b": arm "b" lies along the index, middle and ring fingertips (their places
-          from the hand's pose and its joint readings, through the hand's kinematics), which
-          gives that arm's angle and, with the tongs' make, its pad
-          (:func:`pad_from_fingertips`);
-        * pad "a", on the thumb's arm: the centroid of its visible points in one RGB-D frame,
-          moved half the pad's thickness towards pad "b". One thumb contact fixes that arm's
-          angle poorly (1 mm at the thumb is 4 mm at the pad), and the camera, looking along
-          the tongs' closing axis, often sees pad "b" hidden behind arm "a".
-
-        The judge records the farther face's error (``locating_error_mm["pads"]``)."""
+        "b"), from its fingertips' places (the hand's pose and its joint readings through the
+        hand's kinematics) and one RGB-D frame (:func:`~hinst.experiments.tongs_sensing.
+        pads_sensed`). The judge records the farther face's error
+        (``locating_error_mm["pads"]``)."""
         from hinst.sim.rgbd import RGBDCamera, render
 
-        c, tc = self.config, self.tongs.config
+        c = self.config
         q = self.hand.joint_angles()
         tips = self.hand.position_m + forward_kinematics(self.hand.geometry, q) @ self.R.T
-        thumb, row = tips[3], tips[:3]
-        pad_b = pad_from_fingertips(thumb, row, tc, c.grasp_below_hinge_m)
         position, target = self.camera_pose_m
         camera = RGBDCamera(position_m=tuple(position), target_m=tuple(target))
         frame = add_depth_noise(render(self.world, camera, links=True), c.depth_noise, self.rng)
-        seen_a = link_centroid(frame, self.tongs.body, self.tongs.pad_links[0])
-        towards_b = _across(thumb, tips[1])
-        pad_a = seen_a + 0.5 * tc.pad_thickness_m * towards_b
+        pads = pads_sensed(
+            tips,
+            frame,
+            self.tongs.body,
+            self.tongs.pad_links,
+            self.tongs.config,
+            c.grasp_below_hinge_m,
+        )
         true = self.tongs.pad_faces_m()
-        off = max(float(np.linalg.norm(s - t)) for s, t in zip((pad_a, pad_b), true, strict=True))
+        off = max(float(np.linalg.norm(s - t)) for s, t in zip(pads, true, strict=True))
         self.locating_error_mm["pads"] = round(1000 * off, 1)
-        return pad_a, pad_b
+        return pads
 
     def _object_pos(self) -> np.ndarray:
         return np.array(self.world.pose(self.obj)[0])
@@ -510,6 +504,7 @@ class TongsEpisode(Episode):
         if failure:
             return True, False, False, failure
         tray_aim = np.array([tray.position_world_m[0], tray.position_world_m[1], 0.0])
+        # the object stands on the table, whose top is z = 0: its height is its top's
         failure = self.release_onto(tray_aim, obj.top_z_m, c.tray_xy_m)
         if failure:
             return True, failure != "object_crushed", False, failure
@@ -621,44 +616,6 @@ class TongsEpisode(Episode):
         if not inside or pos[2] < tray_c.floor_top_m:
             return "missed_tray"
         return None
-
-
-def _across(thumb_m: np.ndarray, finger_m: np.ndarray) -> np.ndarray:
-    """The tongs' closing axis (horizontal, from the thumb's arm "a" to arm "b")."""
-    u = np.asarray(finger_m, float) - np.asarray(thumb_m, float)
-    u[2] = 0.0
-    return u / np.linalg.norm(u)
-
-
-def pad_from_fingertips(
-    thumb_m: np.ndarray, row_m: np.ndarray, tongs: TongsConfig, below_hinge_m: float
-) -> np.ndarray:
-    """The centre of pad "b"'s inner face (world) from the fingertip centres that hold arm
-    "b" (``row_m``: index, middle, ring) and the thumb's on arm "a".
-
-    The tips touch the arm's outer face, one tip radius outside it. On tongs hanging from
-    their hinge, that face runs ``w cos h + d sin h`` from the hinge's vertical plane at
-    depth ``d`` below it (``w``: the hinge gap plus the arm's thickness; ``h``: the arm's
-    angle from the vertical; :meth:`TongsConfig.outer_width_m`), so a line through the three
-    tips gives ``h`` (its slope is ``sin h``) and the hinge's plane; the hinge is
-    ``below_hinge_m`` above the thumb and the middle finger, where the grasp put them. The pad
-    sits on the arm as the tongs are made (:meth:`TongsConfig.pad_face_local_m`)."""
-    row = np.asarray(row_m, float)
-    thumb = np.asarray(thumb_m, float)
-    u = _across(thumb, row[1])
-    hinge_z = 0.5 * (thumb[2] + row[1][2]) + below_hinge_m
-    depth = hinge_z - row[:, 2]
-    face = row @ u - TIP_RADIUS_M
-    slope, at_hinge = np.polyfit(depth, face, 1)
-    h = math.asin(float(np.clip(slope, -1.0, 1.0)))
-    plane = at_hinge - (tongs.hinge_gap_m + tongs.arm_thickness_m) * math.cos(h)
-    x, z = tongs.pad_face_local_m()
-    across = -(x * math.cos(h) + z * math.sin(h))  # the face's distance from the hinge's plane
-    down = z * math.cos(h) - x * math.sin(h)
-    centre = row.mean(axis=0)
-    pad = centre - (centre @ u) * u + (plane + across) * u
-    pad[2] = hinge_z + down
-    return pad
 
 
 def run_tongs(

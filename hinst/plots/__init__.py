@@ -19,7 +19,7 @@ from hinst.plots.signals import (
     figS5_threshold_calibration,
     pickup_overview,
 )
-from hinst.plots.tools import fig5b_step_success, figS6_pressure_angle
+from hinst.plots.tools import fig5b_step_success, fig_release_by_contact_grip, figS6_pressure_angle
 
 __all__ = [
     "FINGER_COLORS",
@@ -28,6 +28,7 @@ __all__ = [
     "fig4a_success",
     "fig4b_comparison",
     "fig5b_step_success",
+    "fig_release_by_contact_grip",
     "fig6b_task_graph",
     "fig6c_tactile",
     "figS5_threshold_calibration",
