@@ -27,6 +27,12 @@ def min_jerk(s):
 def axis_angle_matrix(axis: Sequence[float] | np.ndarray, angle_rad: float) -> np.ndarray:
     """Rotation about ``axis`` (any length) by ``angle_rad``."""
     x, y, z = np.asarray(axis, float) / np.linalg.norm(axis)
+    return unit_axis_angle_matrix(x, y, z, angle_rad)
+
+
+def unit_axis_angle_matrix(x: float, y: float, z: float, angle_rad: float) -> np.ndarray:
+    """Rotation about the unit axis ``(x, y, z)`` by ``angle_rad`` (the axis is not
+    normalised again: for kinematics that turn about fixed axes many times)."""
     c, s = math.cos(angle_rad), math.sin(angle_rad)
     C = 1 - c
     return np.array(

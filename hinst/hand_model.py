@@ -15,10 +15,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
-from hinst.geometry import axis_angle_matrix, rpy_matrix
+from hinst.geometry import rpy_matrix, unit_axis_angle_matrix
 
 FINGERS = ("index", "middle", "ring", "thumb")
 TIP_RADIUS_M = 0.012  # fingertip collision sphere / sensor pad radius (Allegro tip)
@@ -129,6 +130,19 @@ class HandGeometry:
         return np.array([j.upper_rad for f in self.fingers for j in f.joints])
 
 
+@lru_cache(maxsize=64)
+def _joint_constants(joint: JointSpec) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple]:
+    """A joint's fixed parts, computed once: its origin, its origin's rotation, its axis and
+    the axis's unit components (the same values the kinematics would compute each time; the
+    arrays are never written to)."""
+    xyz = np.asarray(joint.xyz_m)
+    rpy = rpy_matrix(*joint.rpy_rad)
+    axis = np.asarray(joint.axis, float)
+    for a in (xyz, rpy, axis):
+        a.flags.writeable = False
+    return xyz, rpy, axis, tuple(np.asarray(axis, float) / np.linalg.norm(axis))
+
+
 def _finger_frames(finger: FingerSpec, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Joint positions (4, 3), joint axes in the hand frame (4, 3), and the tip centre (3,)."""
     R = np.eye(3)
@@ -136,12 +150,12 @@ def _finger_frames(finger: FingerSpec, q: np.ndarray) -> tuple[np.ndarray, np.nd
     pos = np.empty((4, 3))
     axes = np.empty((4, 3))
     for i, (j, qi) in enumerate(zip(finger.joints, q, strict=True)):
-        t = t + R @ np.asarray(j.xyz_m)
-        R = R @ rpy_matrix(*j.rpy_rad)
-        axis = np.asarray(j.axis, float)
+        xyz, rpy, axis, unit = _joint_constants(j)
+        t = t + R @ xyz
+        R = R @ rpy
         pos[i] = t
         axes[i] = R @ axis
-        R = R @ axis_angle_matrix(axis, qi)
+        R = R @ unit_axis_angle_matrix(*unit, qi)
     return pos, axes, t + R @ np.array([0.0, 0.0, finger.tip_offset_m])
 
 
