@@ -258,3 +258,37 @@ def test_top_centre_is_the_centre_of_the_topmost_points_not_of_the_footprint():
     assert centre[2] == pytest.approx(1.0) and centre[0] == pytest.approx(0.5)
     with pytest.raises(LocateError):
         top_centre(img, 3)
+
+
+def test_a_link_is_located_by_its_own_pixels_and_survives_the_depth_noise():
+    from hinst.perception import DepthImage, DepthNoise, add_depth_noise, link_centroid
+
+    # an identity camera: body 7's link 0 seen at x 0..1 (depth 1.0), its link 2 at x 4..5
+    depth = np.full((1, 8), np.inf)
+    seg = np.full((1, 8), -1)
+    links = np.full((1, 8), -1)
+    depth[0, :2], depth[0, 4:6] = 1.0, 2.0
+    seg[0, :2], seg[0, 4:6] = 7, 7
+    links[0, :2], links[0, 4:6] = 0, 2
+    img = DepthImage(depth, seg, np.eye(3), np.eye(4), links)
+    assert link_centroid(img, 7, 2)[2] == pytest.approx(2.0)
+    assert link_centroid(img, 7, 0)[0] == pytest.approx(0.5)
+    noisy = add_depth_noise(img, DepthNoise(), np.random.default_rng(0))
+    assert noisy.link_index is links  # the noisy copy still knows each pixel's link
+    with pytest.raises(LocateError):
+        link_centroid(img, 7, 1)  # no pixel of that link
+    with pytest.raises(ValueError, match="link_index"):
+        link_centroid(DepthImage(depth, seg, np.eye(3), np.eye(4)), 7, 0)
+
+
+def test_a_render_with_links_names_each_pixels_link():
+    from hinst.sim.tools import Tongs
+
+    with World() as w:  # its own world: the tongs stay out of the shared one
+        tongs = Tongs(w, (0.0, 0.0, 0.3))
+        frame = render(w, links=True)
+        mask = frame.segmentation == tongs.body
+        assert mask.any() and frame.link_index is not None
+        seen = set(np.unique(frame.link_index[mask]).tolist())
+        assert set(tongs.pad_links) & seen  # a pad is seen, as its own link
+        assert render(w).link_index is None
