@@ -58,7 +58,8 @@ def test_tasks_and_teaching_stay_below_experiments_cli_and_plots(package):
         bad = sorted(
             m
             for m in closure(module)
-            if m.startswith(("hinst.experiments", "hinst.sim", "hinst.plots")) or m == "hinst.cli"
+            if m.startswith(("hinst.experiments", "hinst.sim", "hinst.plots"))
+            or m in ("hinst.cli", "hinst.cli_commands")
         )
         assert not bad, f"{module} reaches {bad}"
 

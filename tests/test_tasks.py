@@ -610,7 +610,7 @@ def test_plan_request(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> None:
 def test_cli_asks_on_stderr_and_reads_stdin(
     monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    from hinst.cli import _ask_stdin
+    from hinst.cli_commands import _ask_stdin
 
     monkeypatch.setattr("builtins.input", lambda *a: TEACH)
     assert _ask_stdin("What should I do?") == TEACH
