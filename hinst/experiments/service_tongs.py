@@ -10,6 +10,7 @@ import numpy as np
 
 from hinst.experiments.episode import ObjectWatch
 from hinst.experiments.service_records import StepReport, not_in_room
+from hinst.experiments.tongs_sensing import hinge_seen
 from hinst.grasp import half_extent_along_x
 from hinst.instinct import Phase
 from hinst.tooluse import ToolPhase
@@ -43,8 +44,6 @@ class TongsSteps:
     def _pick_tongs(self, name: str) -> StepReport:
         """Take the tongs off their holder: the grasp planned for the hinge the camera saw (the
         top of the tongs' points, less the hinge block the robot knows its tool has)."""
-        from hinst.perception import top_centre
-
         call = f"pick({name})"
         if self.holding is not None:
             return StepReport(call, False, f"the hand holds {self.holding}")
@@ -53,12 +52,8 @@ class TongsSteps:
         loc = self.located.get(name)
         if loc is None:
             return StepReport(call, False, f"{name} not located")
-        tc = self.tongs.config
-        top_to_hinge = tc.hinge_offset_m + tc.hinge_size_m[2] / 2
-        # the hinge: the centre of the tongs' topmost points (their open arms' footprint is not
-        # centred under it)
-        x, y, _ = top_centre(self.frames[name], self.tongs.body)
-        tool = self._tongs_episode(np.array([x, y, loc.top_z_m - top_to_hinge]))
+        hinge = hinge_seen(self.frames[name], self.tongs.body, loc.top_z_m, self.tongs.config)
+        tool = self._tongs_episode(hinge)
         self._grasp = None
         self.target = self.tongs.body
         self._tool_run(tool, tool.go_to_tongs)

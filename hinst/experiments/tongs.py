@@ -233,6 +233,8 @@ class TongsEpisode(Episode):
         self.target = self.tongs.body
         self.rack = Rack(self.tongs)
         self.sensor = TactileSensor(c.sensor, seed=int(self.rng.integers(2**31)))
+        # the tongs' grasp is planned for the holder's known place (a fixture of the scene:
+        # the room, where the holder may be anywhere, plans it for the hinge its camera sees)
         start, quat = self._tool_grasp(np.array(c.rack_hinge_m))
         self.hand = SimHand(w, start, quat, np.array(self.q_ref))
         self.hand.set_opposition(3)
@@ -408,14 +410,10 @@ class TongsEpisode(Episode):
         hand's kinematics) and one RGB-D frame (:func:`~hinst.experiments.tongs_sensing.
         pads_sensed`). The judge records the farther face's error
         (``locating_error_mm["pads"]``)."""
-        from hinst.sim.rgbd import RGBDCamera, render
-
         c = self.config
         q = self.hand.joint_angles()
         tips = self.hand.position_m + forward_kinematics(self.hand.geometry, q) @ self.R.T
-        position, target = self.camera_pose_m
-        camera = RGBDCamera(position_m=tuple(position), target_m=tuple(target))
-        frame = add_depth_noise(render(self.world, camera, links=True), c.depth_noise, self.rng)
+        frame = self._frame(links=True)
         pads = pads_sensed(
             tips,
             frame,
@@ -468,16 +466,21 @@ class TongsEpisode(Episode):
     def trace(self) -> pd.DataFrame:
         return pd.DataFrame(self.rows, columns=list(TRACE_COLUMNS))
 
+    def _frame(self, links: bool = False):
+        """One RGB-D frame from the robot's camera (``camera_pose_m``), with its depth noise."""
+        from hinst.sim.rgbd import RGBDCamera, render
+
+        position, target = self.camera_pose_m
+        camera = RGBDCamera(position_m=tuple(position), target_m=tuple(target))
+        frame = render(self.world, camera, links=links)
+        return add_depth_noise(frame, self.config.depth_noise, self.rng)
+
     def look(self) -> tuple[Located, Located]:
         """The object and the tray located in one RGB-D frame from the robot's camera, with
         the camera's depth noise; the judge records how far off each is (on the table's
         plane, ``locating_error_mm``)."""
-        from hinst.sim.rgbd import RGBDCamera, render
-
         c = self.config
-        position, target = self.camera_pose_m
-        camera = RGBDCamera(position_m=tuple(position), target_m=tuple(target))
-        frame = add_depth_noise(render(self.world, camera), c.depth_noise, self.rng)
+        frame = self._frame()
         seen = (
             locate_object(frame, self.obj, name=self.spec.name, top_quantile=c.top_quantile),
             locate_object(frame, self.tray, name="tray", top_quantile=c.top_quantile),

@@ -7,6 +7,9 @@ its hand is not, so it is sensed:
 * pad "b": arm "b" lies along the index, middle and ring fingertips (their places from the
   hand's pose and joint readings, through the hand's kinematics), which gives that arm's angle
   and, with the tongs' make, its pad (:func:`pad_from_fingertips`);
+* the hinge, before the tongs are taken: the centre of their topmost points (their open arms'
+  footprint is not centred under it), less the hinge block the tongs are made with
+  (:func:`hinge_seen`);
 * pad "a", on the thumb's arm: the centroid of its visible points in an RGB-D frame rendered
   with links, moved half the pad's thickness towards pad "b". One thumb contact fixes that arm's
   angle poorly (1 mm at the thumb is 4 mm at the pad), and the camera, looking along the tongs'
@@ -21,7 +24,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from hinst.hand_model import TIP_RADIUS_M
-from hinst.perception import link_centroid
+from hinst.perception import link_centroid, top_centre
 
 if TYPE_CHECKING:
     from hinst.sim.tools import TongsConfig
@@ -82,3 +85,11 @@ def pads_sensed(
     seen_a = link_centroid(frame, tongs_body, pad_links[0])
     pad_a = seen_a + 0.5 * tongs.pad_thickness_m * closing_axis(thumb, tips[1])
     return pad_a, pad_b
+
+
+def hinge_seen(frame: object, tongs_body: int, top_z_m: float, tongs: TongsConfig) -> np.ndarray:
+    """Where the hinge of hanging tongs is (world), from a frame: above the centre of their
+    topmost points, ``top_z_m`` (their top as located) less the hinge block's half height and
+    offset."""
+    x, y, _ = top_centre(frame, tongs_body)
+    return np.array([x, y, top_z_m - (tongs.hinge_offset_m + tongs.hinge_size_m[2] / 2)])
