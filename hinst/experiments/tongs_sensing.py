@@ -1,15 +1,16 @@
-"""What the robot senses of the tongs it holds: where their pads are (for the tongs episode,
-:mod:`hinst.experiments.tongs`, and the room that runs its steps).
+"""What the robot senses of the tongs: where their hinge is on the holder, and where the pads
+of the tongs it holds are (for the tongs episode, :mod:`hinst.experiments.tongs`, and the room
+that runs its steps).
 
-The tongs' make (:class:`hinst.sim.tools.TongsConfig`) is known to the robot; how they sit in
-its hand is not, so it is sensed:
+The tongs' make (:class:`hinst.sim.tools.TongsConfig`) is known to the robot; where they hang
+and how they sit in its hand are not, so they are sensed:
 
 * pad "b": arm "b" lies along the index, middle and ring fingertips (their places from the
   hand's pose and joint readings, through the hand's kinematics), which gives that arm's angle
   and, with the tongs' make, its pad (:func:`pad_from_fingertips`);
-* the hinge, before the tongs are taken: the centre of their topmost points (their open arms'
-  footprint is not centred under it), less the hinge block the tongs are made with
-  (:func:`hinge_seen`);
+* the hinge, before the tongs are taken (in the room): the centre of their topmost points
+  (their open arms' footprint is not centred under it), less the hinge block the tongs are
+  made with (:func:`hinge_seen`);
 * pad "a", on the thumb's arm: the centroid of its visible points in an RGB-D frame rendered
   with links, moved half the pad's thickness towards pad "b". One thumb contact fixes that arm's
   angle poorly (1 mm at the thumb is 4 mm at the pad), and the camera, looking along the tongs'
