@@ -170,3 +170,11 @@ def push_holding(
     t["friction_hold_n"] = t.object.map(friction) * t.peak_grip_force_n
     t["above_push"] = t.friction_hold_n > push_force_n
     return t[["object", "success", "failure", "peak_grip_force_n", "friction_hold_n", "above_push"]]
+
+
+def release_runs(table: pd.DataFrame, mode: str = "VHT") -> pd.DataFrame:
+    """The ``mode`` teaching runs that picked the object and reached a contact grip (teaching
+    rows, :meth:`hinst.experiments.teaching.TeachingRun.row`), with ``released`` as bool."""
+    runs = table[(table["mode"] == mode) & table["picked_object"].astype(bool)]
+    runs = runs.dropna(subset=["contact_kp_nm_per_rad"])
+    return runs.assign(released=runs["released"].astype(bool))

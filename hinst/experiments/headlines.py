@@ -13,6 +13,7 @@ import pandas as pd
 from hinst.experiments.analysis import (
     explode_categories,
     out_of_reach_objects,
+    release_runs,
     success_by_grasp,
     wilson,
     within_reach,
@@ -293,10 +294,8 @@ def teaching_values(rates: pd.DataFrame, demos: int) -> dict:
 def release_values(table: pd.DataFrame, mode: str = "VHT") -> dict:
     """The ``mode`` runs that picked the object, split by whether they released it: the median
     grip gain their squeeze reached at the contact inflection (``table``: teaching rows)."""
-    runs = table[(table["mode"] == mode) & table["picked_object"].astype(bool)]
-    runs = runs.dropna(subset=["contact_kp_nm_per_rad"])
-    released = runs[runs["released"].astype(bool)]
-    held = runs[~runs["released"].astype(bool)]
+    runs = release_runs(table, mode)
+    released, held = runs[runs.released], runs[~runs.released]
 
     def median(part: pd.DataFrame) -> float | None:
         return round(float(part["contact_kp_nm_per_rad"].median()), 3) if len(part) else None

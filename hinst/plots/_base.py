@@ -31,3 +31,15 @@ def mark_phases(axes, one: pd.DataFrame) -> None:
         axes[0].annotate(
             ph[k], (t[k], 1.0), xycoords=("data", "axes fraction"), fontsize=7, va="bottom"
         )
+
+
+def outcome_strip(ax, rows, seed: int = 0) -> None:
+    """A yes/no outcome against a value: ``rows`` = ((x values, colour, label) for "no", the
+    same for "yes"), drawn at y 0 and 1 with a seeded vertical jitter so that points do not
+    hide each other."""
+    rng = np.random.default_rng(seed)
+    for y, (x, colour, label) in enumerate(rows):
+        x = np.asarray(x, float)
+        jitter = rng.uniform(-0.2, 0.2, len(x))
+        ax.scatter(x, y + jitter, s=14, color=colour, alpha=0.7, label=label)
+    ax.set_ylim(-0.6, 1.6)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from hinst.plots._base import plt
+from hinst.plots._base import outcome_strip, plt
 
 CONTROLLER_COLORS = {"hinst": "#c0392b", "fixed": "#7f8c8d", "romano": "#2980b9"}
 FAILURE_COLORS = {
@@ -181,17 +181,12 @@ def fig_push_margin(push: pd.DataFrame, push_force_n: float, seed: int = 0):
     the shove with (friction coefficient x peak grip force; see
     :func:`hinst.experiments.analysis.push_holding`), with the push's force marked."""
     fig, ax = plt.subplots(figsize=(7, 3.0))
-    rng = np.random.default_rng(seed)  # vertical jitter only, so points do not hide each other
-    rows = ((False, "#7f8c8d", "lost"), (True, "#c0392b", "held"))
-    for y, (held, colour, label) in enumerate(rows):
-        g = push[push.success == held]
-        x = np.maximum(g.friction_hold_n.to_numpy(float), 1e-2)
-        jitter = rng.uniform(-0.2, 0.2, len(x))
-        ax.scatter(x, y + jitter, s=14, color=colour, alpha=0.7, label=label)
+    hold = np.maximum(push.friction_hold_n.to_numpy(float), 1e-2)
+    held = push.success.to_numpy(bool)
+    outcome_strip(ax, ((hold[~held], "#7f8c8d", "lost"), (hold[held], "#c0392b", "held")), seed)
     ax.axvline(push_force_n, color="k", ls="--", lw=1, label=f"the push: {push_force_n:g} N")
     ax.set_xscale("log")
     ax.set_yticks([0, 1], ["lost", "held"])
-    ax.set_ylim(-0.6, 1.6)
     ax.set_xlabel("object's friction x peak grip force (N)")
     ax.set_title("the push in transport, against the friction the grip could oppose it with")
     ax.legend(fontsize=8, loc="lower right")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from hinst.plots._base import mark_phases, plt
+from hinst.plots._base import mark_phases, outcome_strip, plt
 
 OUTCOME_COLORS = {"success": "#27ae60", "failed to release": "#e67e22", "tongs dropped": "#c0392b"}
 
@@ -99,17 +99,18 @@ def fig_release_by_contact_grip(table: pd.DataFrame, mode: str = "VHT"):
     """Each ``mode`` run that picked the object: whether it released it onto the tray, against
     the grip gain its squeeze had reached where the tongs met the object (``table``: teaching
     rows with ``contact_kp_nm_per_rad`` and ``released``)."""
-    runs = table[(table["mode"] == mode) & table["picked_object"].astype(bool)]
-    runs = runs.dropna(subset=["contact_kp_nm_per_rad"])
+    from hinst.experiments.analysis import release_runs
+
+    runs = release_runs(table, mode)
+    kp = runs.contact_kp_nm_per_rad.to_numpy(float)
+    ok = runs.released.to_numpy(bool)
     fig, ax = plt.subplots(figsize=(7, 3.2))
-    offsets = np.linspace(-0.12, 0.12, max(len(runs), 1))
-    kinds = ((True, "#27ae60", "released"), (False, "#e67e22", "not released"))
-    for released, color, label in kinds:
-        sel = runs[runs["released"].astype(bool) == released]
-        y = float(released) + offsets[: len(sel)]
-        ax.scatter(sel["contact_kp_nm_per_rad"], y, color=color, label=f"{label} ({len(sel)})")
+    rows = (
+        (kp[~ok], "#e67e22", f"not released ({int((~ok).sum())})"),
+        (kp[ok], "#27ae60", f"released ({int(ok.sum())})"),
+    )
+    outcome_strip(ax, rows)
     ax.set_yticks([0, 1], ["not released", "released"])
-    ax.set_ylim(-0.5, 1.5)
     ax.set_xlabel("grip gain at the contact inflection (N m/rad)")
     ax.set_title(f"{mode}: the release against the grip the squeeze reached")
     ax.legend(loc="center right", fontsize=8)
