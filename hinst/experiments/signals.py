@@ -81,14 +81,32 @@ def event_windows(
     }
 
 
+def until_touched_again(window: pd.DataFrame) -> pd.DataFrame:
+    """One finger's event window, cut where its fingertip touches the object again after it
+    has let go: a new contact is a new event. (The fixed grip opens at once, so the thumb
+    leaves the paper cup in the retreat, and on the way up it may brush the rim: that rub is
+    not the disengagement.)"""
+    touching = (window.normal_force_n > 0.0).to_numpy()
+    if not touching.any():
+        return window
+    first = int(touching.argmax())
+    gone = ~touching[first:]
+    if not gone.any():
+        return window
+    let_go = first + int(gone.argmax())
+    again = touching[let_go:]
+    return window.iloc[: let_go + int(again.argmax())] if again.any() else window
+
+
 def event_changes(windows: dict[str, tuple], span_s: float = 0.3) -> pd.DataFrame:
     """For each typical event of :func:`event_windows`: the finger, the change of each channel
     over ``span_s`` after it (volts, against the mean of the 0.1 s before), its range, and the
-    fingertip's fastest slide then, so the figure's reading is also a number."""
+    fingertip's fastest slide then, so the figure's reading is also a number. A window ends
+    early where its fingertip touches again after letting go (:func:`until_touched_again`)."""
     rows = []
     for name, (tr, t0, who) in windows.items():
         before = tr[(tr.t_s >= t0 - 0.1) & (tr.t_s < t0)]
-        after = tr[(tr.t_s >= t0) & (tr.t_s <= t0 + span_s)]
+        after = until_touched_again(tr[(tr.t_s >= t0) & (tr.t_s <= t0 + span_s)])
         if before.empty or after.empty:
             continue
         row = {"event": name, "finger": who}
