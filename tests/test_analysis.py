@@ -4,7 +4,7 @@ the shove, and the tongs release split by the grip the squeeze reached."""
 import pandas as pd
 import pytest
 
-from hinst.experiments.analysis import push_holding
+from hinst.experiments.analysis import push_failure_kinds, push_holding
 from hinst.experiments.headlines import push_values
 
 
@@ -114,3 +114,24 @@ def test_engine_settings_agree_only_where_the_new_rate_lies_in_the_old_interval(
     assert not b.loc["(all)", "inside"]  # 12/20 lies below 19/20's interval
     steady = hold_steadiness(old)
     assert steady.loc["hinst", "slide_median_mm"] == pytest.approx(4.0)
+
+
+def test_a_push_failure_is_told_apart_as_lost_in_the_carry_or_set_down_elsewhere():
+    trials = pd.DataFrame(
+        [
+            # success, failure, phase the last attempt lost the object in
+            (True, None, None),
+            (False, "dropped", "carry"),  # the shove knocked it out of the hand
+            (False, "dropped", None),  # held to the end, placed beyond the tolerance
+            (False, "crushed", None),
+            (False, "not_lifted", "lift"),
+        ],
+        columns=["success", "failure", "phase_lost"],
+    )
+    kinds = push_failure_kinds(trials)
+    assert kinds.tolist() == [
+        "lost in the carry",
+        "set down elsewhere",
+        "crushed",
+        "not_lifted",
+    ]

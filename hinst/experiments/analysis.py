@@ -172,6 +172,22 @@ def push_holding(
     return t[["object", "success", "failure", "peak_grip_force_n", "friction_hold_n", "above_push"]]
 
 
+def push_failure_kinds(trials: pd.DataFrame) -> pd.Series:
+    """How each failed trial of a push study ended, from its last attempt (columns ``success``,
+    ``failure``, ``phase_lost``): "lost in the carry", "set down elsewhere" (held through the
+    carry and the hold but placed beyond the tolerance), "crushed", or the failure mode."""
+    failed = trials[~trials.success.astype(bool)]
+
+    def kind(row) -> str:
+        if row.phase_lost == "carry":
+            return "lost in the carry"
+        if row.failure == "dropped" and not isinstance(row.phase_lost, str):
+            return "set down elsewhere"
+        return str(row.failure)
+
+    return failed.apply(kind, axis=1).rename("ended")
+
+
 def release_runs(table: pd.DataFrame, mode: str = "VHT") -> pd.DataFrame:
     """The ``mode`` teaching runs that picked the object and reached a contact grip (teaching
     rows, :meth:`hinst.experiments.teaching.TeachingRun.row`), with ``released`` as bool."""

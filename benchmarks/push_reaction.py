@@ -1,0 +1,95 @@
+"""Does a stronger slip reaction hold more objects through the push fault? (issue 11's push
+target: "a firmer grasp and the instinct's reaction to a sudden negative change").
+
+Runs the benchmark's push fault (a 3 N shove on the object for 0.1 s, halfway through the
+carry) with Hinst on every catalog object within the hand's reach, ``--trials`` seeds each, once
+per value of ``HinstConfig.slip_jump_steps`` (how many gain steps the instinct adds at once when
+a stable grasp turns unstable; the default is 5). Each finished trial is appended to
+``OUT/jump-J/trials.jsonl`` at once and skipped on a re-run (``--out`` defaults to a folder
+named for the code's fingerprint). Prints, per value, the share held with its 95 % Wilson
+interval and how the rest failed: lost during the carry, held but set down elsewhere, crushed,
+or another failure mode.
+
+Usage: python benchmarks/push_reaction.py [--jumps 5,20,50] [--trials 2] [--seed 0]
+       [--out DIR] [--jobs J]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def run_one(name: str, seed: int, jump: int) -> dict:
+    """One push-fault pickup of a catalog object with the given slip reaction."""
+    from hinst.calibration import load_thresholds
+    from hinst.experiments.benchmark import fault_config
+    from hinst.experiments.pickup import run_pickup
+    from hinst.instinct import HinstConfig, HinstController
+    from hinst.objects import load_catalog
+
+    controller = HinstController(load_thresholds(), HinstConfig(slip_jump_steps=jump))
+    result, _ = run_pickup(load_catalog()[name], controller, seed=seed, config=fault_config("push"))
+    last = result.tries[-1]
+    return {
+        "key": f"{name}|{seed}|{jump}",
+        "object": name,
+        "seed": seed,
+        "jump": jump,
+        "success": result.success,
+        "failure": result.failure,
+        "phase_lost": last.phase_lost,
+        "retries": result.retries,
+        "peak_grip_force_n": result.peak_grip_force_n,
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--jumps", default="5,20,50", help="slip_jump_steps values, comma-separated")
+    ap.add_argument("--trials", type=int, default=2, help="seeds per object (the study's 2)")
+    ap.add_argument("--seed", type=int, default=0, help="base seed (trial k: SEED*1000+k)")
+    ap.add_argument("--out", default=None, help="results folder (default: by code fingerprint)")
+    ap.add_argument("--jobs", type=int, default=-1, help="workers (default all cores)")
+    args = ap.parse_args()
+    try:
+        jumps = [int(j) for j in args.jumps.split(",")]
+    except ValueError:
+        ap.error(f"--jumps: comma-separated whole numbers, got '{args.jumps}'")
+    if any(j < 0 for j in jumps) or args.trials < 1:
+        ap.error("--jumps must be >= 0 and --trials >= 1")
+
+    import pandas as pd
+    from joblib import Parallel, delayed
+
+    from hinst.experiments.analysis import push_failure_kinds, wilson
+    from hinst.experiments.benchmark import TrialStore
+    from hinst.experiments.studies import study_dir
+    from hinst.objects import load_catalog
+    from hinst.reach import out_of_reach
+
+    names = [n for n, s in load_catalog().items() if not out_of_reach(s)]
+    seeds = [args.seed * 1000 + k for k in range(args.trials)]
+    out = Path(args.out) if args.out else study_dir("push_reaction")
+    print(f"push fault, hinst, {len(names)} objects in reach x {len(seeds)} seeds; trials: {out}")
+    for jump in jumps:
+        store = TrialStore(out / f"jump-{jump}")
+        done = store.load()
+        todo = [(n, s) for n in names for s in seeds if f"{n}|{s}|{jump}" not in done]
+        par = Parallel(n_jobs=args.jobs, return_as="generator_unordered", batch_size=1)
+        for row in par(delayed(run_one)(n, s, jump) for n, s in todo):
+            store.append(row)
+            done[row["key"]] = row
+        t = pd.DataFrame([done[f"{n}|{s}|{jump}"] for n in names for s in seeds])
+        k, n = int(t.success.sum()), len(t)
+        lo, hi = wilson(k, n)
+        kinds = push_failure_kinds(t).value_counts()
+        how = ", ".join(f"{kind} {count}" for kind, count in kinds.items())
+        print(
+            f"  slip_jump_steps {jump:3d}: held {k / n:6.1%} [{lo:5.1%}, {hi:5.1%}] of {n}; "
+            f"failed: {how or 'none'}"
+        )
+
+
+if __name__ == "__main__":
+    main()
