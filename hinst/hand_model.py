@@ -170,6 +170,29 @@ def forward_kinematics(geometry: HandGeometry, q: np.ndarray) -> np.ndarray:
     return np.array([finger_tip(f, qf) for f, qf in zip(geometry.fingers, q, strict=True)])
 
 
+def _jacobian(pos: np.ndarray, axes: np.ndarray, tip: np.ndarray) -> np.ndarray:
+    return np.cross(axes, tip - pos).T  # (3, joints): d tip / d q_i for revolute joints
+
+
+def finger_jacobian(finger: FingerSpec, q: np.ndarray) -> np.ndarray:
+    """How the fingertip centre moves with each joint at ``q``: d tip / d q (hand frame, metres
+    per radian; 3 x the finger's joints)."""
+    return _jacobian(*_finger_frames(finger, np.asarray(q, float)))
+
+
+def self_motion_mix(
+    finger: FingerSpec, q: np.ndarray, joints: list[int], gain: float
+) -> np.ndarray:
+    """The matrix ``P + gain (I - P)`` for the finger's ``joints`` (local indices) at ``q``: P
+    projects a joint error onto the joint motions that move the fingertip (the row space of
+    its Jacobian), so the error's self-motion part (the motion that leaves the fingertip where
+    it is: a planar finger's three flexion joints have one) is scaled by ``gain`` and the rest
+    kept whole."""
+    J = finger_jacobian(finger, q)[:, joints]
+    P = np.linalg.pinv(J, rcond=1e-6) @ J
+    return P + gain * (np.eye(len(joints)) - P)
+
+
 def finger_ik(
     finger: FingerSpec,
     target_m: np.ndarray,
@@ -193,7 +216,7 @@ def finger_ik(
         e = target - tip
         if e @ e < 1e-8:
             break
-        J = np.cross(axes, tip - pos).T  # (3, 4): d tip / d q_i for revolute joints
+        J = _jacobian(pos, axes, tip)
         JJt = J @ J.T + damping * np.eye(3)
         step = J.T @ np.linalg.solve(JJt, e)
         null = np.eye(4) - J.T @ np.linalg.solve(JJt, J)

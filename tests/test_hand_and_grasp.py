@@ -8,7 +8,13 @@ import numpy as np
 import pytest
 
 from hinst.grasp import choose_grasp, hand_orientation, matrix_to_quaternion
-from hinst.hand_model import HandGeometry, finger_ik, forward_kinematics
+from hinst.hand_model import (
+    HandGeometry,
+    finger_ik,
+    finger_jacobian,
+    forward_kinematics,
+    self_motion_mix,
+)
 from hinst.perception import Located
 
 
@@ -48,6 +54,61 @@ def test_finger_ik_reaches_a_pinch_target():
     q, err = finger_ik(g.fingers[1], np.array([0.08, 0.0, 0.05]), np.array([0, 0.9, 0.6, 0.5]))
     assert err < 1e-3
     assert np.all(q >= g.lower[4:8] - 1e-9) and np.all(q <= g.upper[4:8] + 1e-9)
+
+
+def test_the_servo_keeps_the_fingertips_part_of_an_error_and_damps_its_self_motion():
+    # a finger's three flexion joints (j1-j3) are redundant in its plane: one joint motion
+    # leaves the fingertip where it is, and a stalled fingertip would only wipe with it
+    finger = HandGeometry().fingers[1]
+    q = np.array([0.0, 0.9, 0.6, 0.5])
+    flex = [1, 2, 3]
+    J = finger_jacobian(finger, q)[:, flex]
+    self_motion = np.linalg.svd(J)[2][-1]  # J @ self_motion = 0
+    assert np.linalg.norm(J @ self_motion) < 1e-9
+    mix = self_motion_mix(finger, q, flex, gain=0.1)
+    assert np.allclose(mix @ self_motion, 0.1 * self_motion)
+    error = np.array([0.3, -0.2, 0.4])
+    assert np.allclose(J @ (mix @ error), J @ error)  # the fingertip is driven as before
+    assert np.allclose(self_motion_mix(finger, q, flex, gain=1.0), np.eye(3))
+    # the thumb's two flexion joints are not redundant: nothing changes
+    thumb = HandGeometry().fingers[3]
+    assert np.allclose(
+        self_motion_mix(thumb, np.array([1.3, 0.5, 0.5, 0.5]), [2, 3], 0.1), np.eye(2)
+    )
+
+
+@pytest.mark.sim
+def test_the_hand_servo_drives_a_fingers_self_motion_only_weakly():
+    import pybullet as p
+
+    from hinst.sim.hand import HandConfig, SimHand
+    from hinst.sim.world import World
+
+    finger = HandGeometry().fingers[1]  # the middle finger: joints 4-7, flexion 5-7
+    q0 = np.array([0.0, 0.9, 0.6, 0.5] * 3 + [1.3, 0.5, 0.5, 0.5])
+    self_motion = np.linalg.svd(finger_jacobian(finger, q0[4:8])[:, [1, 2, 3]])[2][-1]
+    target = q0.copy()
+    target[5:8] += 0.3 * self_motion  # a target the fingertip need not move for
+    moved = {}
+    for gain in (1.0, 0.1):
+        with World() as w:
+            hand = SimHand(
+                w,
+                np.array([0.0, 0.0, 0.5]),
+                (0, 0, 0, 1),
+                q0,
+                config=HandConfig(self_motion_gain=gain),
+            )
+            hand.set_grip(target, 0.3)
+            for _ in range(60):  # 0.3 s
+                hand.apply_servo()
+                w.step()
+            q = np.array(
+                [p.getJointState(hand.body, j, physicsClientId=w.client)[0] for j in hand.joints]
+            )
+            moved[gain] = float((q[5:8] - q0[5:8]) @ self_motion)
+    assert moved[1.0] > 0.2  # the plain joint servo goes most of the way
+    assert moved[0.1] < 0.5 * moved[1.0], moved
 
 
 def test_quaternion_round_trip_and_palm_down():

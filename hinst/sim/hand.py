@@ -7,7 +7,9 @@ Grip-force knob (paper: "the proportional coefficient was approximated as the pa
 control the robotic grasping force"): each flexion joint is driven towards its target angle by a
 velocity servo whose torque is bounded by ``kp * |q_target - q|`` (plus a small friction-breaking
 term). Wherever a finger is stopped by the object, the joint pushes with exactly the PD torque
-``kp * (q_target - q)``; in free motion it moves at the servo's speed. Letting pybullet's solver
+``kp * (q_target - q)``; in free motion it moves at the servo's speed. (A finger's flexion error
+is first mapped so that its self-motion, the joint motion that only turns the fingertip sphere
+in place, is driven weakly: see :meth:`SimHand.apply_servo`.) Letting pybullet's solver
 apply the bounded servo keeps the light finger links stable, which an explicit PD torque is not
 (the distal link's inertia is ~4e-6 kg m^2). Posture joints (finger rotation j0, thumb j12/j13)
 are held by a stiff servo that does not depend on ``kp``. The thumb's flexion gain is the sum of
@@ -29,7 +31,7 @@ from pathlib import Path
 import numpy as np
 import pybullet as p
 
-from hinst.hand_model import HandGeometry, urdf_text
+from hinst.hand_model import HandGeometry, self_motion_mix, urdf_text
 from hinst.sim.urdf import cached_urdf
 from hinst.sim.world import ContactPoint, World
 
@@ -51,6 +53,9 @@ class HandConfig:
     thumb_gain_factor: float = 3.0  # per opposing finger in use (see SimHand.set_opposition)
     skin_friction: float = 1.0
     mount_max_force_n: float = 400.0
+    # the share of a finger's flexion error along its self-motion (the joint motion that leaves
+    # the fingertip where it is) that the servo drives; 1 is a plain joint servo
+    self_motion_gain: float = 0.1
 
 
 # which of the four joints of each finger is a posture joint (held stiffly) vs a flexion joint
@@ -142,6 +147,11 @@ class SimHand:
         self.kp = 0.0
         pattern = _POSTURE[:4] * 3 + _POSTURE[4:]
         self._posture = pattern
+        # each finger's flexion joints (indices into the 16), and the matrix that maps their
+        # error to the servo's (see apply_servo), refreshed from the joint readings every tick
+        self._flex = [[4 * f + j for j in range(4) if not pattern[4 * f + j]] for f in range(4)]
+        self._mix = [np.eye(len(ix)).tolist() for ix in self._flex]
+        self._servo_steps = 0
         c = self.config
         self._gain_scale = [1.0 if k < 12 else c.thumb_gain_factor for k in range(16)]
         self._force_sum = [0.0] * 4
@@ -169,19 +179,42 @@ class SimHand:
         self.q_target = [float(v) for v in q_target]
         self.kp = max(0.0, float(kp_nm_per_rad))
 
+    def _refresh_mix(self, q: list[float]) -> None:
+        """Per finger: ``P + g (I - P)``, P projecting the flexion error onto the joint motions
+        that move the fingertip (the row space of its Jacobian), g = ``self_motion_gain``."""
+        g = self.config.self_motion_gain
+        for k, (finger, flex) in enumerate(zip(self.geometry.fingers, self._flex, strict=True)):
+            local = [i - 4 * k for i in flex]
+            self._mix[k] = self_motion_mix(finger, q[4 * k : 4 * k + 4], local, g).tolist()
+
     def apply_servo(self) -> None:
-        """Once per physics step: bounded servo torques towards the targets."""
+        """Once per physics step: bounded servo torques towards the targets.
+
+        A finger's three flexion joints are redundant for its fingertip's place in the finger's
+        plane: a stalled fingertip can push on the object only with the part of the joint error
+        that moves the tip. The rest would turn the fingertip sphere in place and wipe it over
+        the object (no contact force balances it). So the servo drives the flexion error mapped
+        by ``P + g (I - P)`` (:meth:`_refresh_mix`), the self-motion part only weakly, enough to
+        bring an open finger to its posture."""
         c = self.config
         states = p.getJointStates(self.body, self.joints, physicsClientId=self.world.client)
         gain, vmax = c.servo_speed_gain_per_s, c.max_joint_speed_rad_s
         kp, tmax, stic = self.kp, c.max_joint_torque_nm, c.stiction_torque_nm
         pg = c.posture_gain_nm_per_rad
+        q = [st[0] for st in states]
+        if c.self_motion_gain != 1.0:
+            if self._servo_steps % 4 == 0:
+                self._refresh_mix(q)
+            self._servo_steps += 1
+        errors = [qt - qj for qt, qj in zip(self.q_target, q, strict=True)]
+        if c.self_motion_gain != 1.0:
+            for flex, mix in zip(self._flex, self._mix, strict=True):
+                e = [errors[i] for i in flex]
+                for row, i in zip(mix, flex, strict=True):
+                    errors[i] = sum(m * x for m, x in zip(row, e, strict=True))
         vel = []
         force = []
-        for qt, st, scale, posture in zip(
-            self.q_target, states, self._gain_scale, self._posture, strict=True
-        ):
-            err = qt - st[0]
+        for err, scale, posture in zip(errors, self._gain_scale, self._posture, strict=True):
             v = gain * err
             vel.append(vmax if v > vmax else (-vmax if v < -vmax else v))
             a = err if err >= 0.0 else -err
