@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from hinst.experiments.signals import cleanest_release, event_changes, until_touched_again
+from hinst.experiments.signals import event_changes, until_touched_again
 
 
 def _release_then_rub() -> pd.DataFrame:
@@ -45,23 +45,3 @@ def test_a_window_without_a_new_touch_is_kept_whole():
     assert len(until_touched_again(let_go)) == len(let_go)
     cut = until_touched_again(trace)
     assert cut.t_s.max() < 0.40 and (cut.normal_force_n > 0).any()
-
-
-def test_the_disengagement_is_read_on_the_finger_that_lets_go_without_sliding():
-    t = np.round(np.arange(0.0, 0.4, 0.02), 2)
-    rows = []
-    for finger, force, slide in (
-        ("index", 0.0, 0.0),  # not touching at the release: not a disengagement
-        ("middle", 0.4, 0.001),
-        ("thumb", 0.7, 0.25),  # dragged over the object as the hand rises
-    ):
-        for ts in t:
-            rows.append(
-                {
-                    "t_s": ts,
-                    "finger": finger,
-                    "normal_force_n": force if ts < 0.1 else 0.0,
-                    "slip_speed_m_s": slide if 0.04 <= ts < 0.1 else 0.0,
-                }
-            )
-    assert cleanest_release(pd.DataFrame(rows), t_release_s=0.0) == "middle"

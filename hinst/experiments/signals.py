@@ -52,28 +52,14 @@ def slide_onset(finger_trace: pd.DataFrame, phase: str = "lift", speed_m_s: floa
     return float(sliding.t_s.iloc[0]) if len(sliding) else float(part.t_s.iloc[0])
 
 
-def cleanest_release(trace: pd.DataFrame, t_release_s: float, span_s: float = 0.3) -> str:
-    """The finger that lets go with the least sliding: of the fingers touching the object as the
-    release starts, the one whose fingertip slides slowest over ``span_s`` after it (the mirror
-    of :func:`slipping_finger`). A fingertip dragged over the object as the hand opens and
-    rises shows a slip and a disengagement at once, the paper's (up, down) case, not the
-    disengagement alone."""
-    at = trace[(trace.t_s >= t_release_s) & (trace.t_s <= t_release_s + span_s)]
-    first = at[at.t_s == at.t_s.min()]
-    touching = first[first.normal_force_n > 0.0].finger.unique()
-    candidates = at[at.finger.isin(touching)] if len(touching) else at
-    return str(candidates.groupby("finger").slip_speed_m_s.max().idxmin())
-
-
 def event_windows(
     cup: pd.DataFrame, water_cup: pd.DataFrame, finger: str = "thumb"
 ) -> dict[str, tuple[pd.DataFrame, float, str]]:
     """Find the four typical events of Fig. 3B in two pickup traces, each on a finger where the
     event truly happens.
 
-    contact: ``finger``'s first touch in the grasp of ``cup``; disengage: the start of its
-    release, on the finger that lets go with the least sliding (:func:`cleanest_release`);
-    maintain: the middle of ``finger``'s hold; slip: the onset of the slide
+    contact: ``finger``'s first touch in the grasp of ``cup``; disengage: the
+    start of its release; maintain: the middle of its hold; slip: the onset of the slide
     (:func:`slide_onset`) of the water-filled cup while it is lifted, on the finger that slides
     fastest (:func:`slipping_finger`).
     Returns name -> (that finger's trace, event time, finger).
@@ -83,14 +69,13 @@ def event_windows(
     t_contact = float(grasp.t_s.iloc[0]) if len(grasp) else float(a.t_s.iloc[0])
     rel = a[a.phase == "release"]
     t_release = float(rel.t_s.iloc[0]) if len(rel) else float(a.t_s.iloc[-1])
-    letting_go = cleanest_release(cup, t_release)
     hold = a[a.phase == "hold"]
     t_hold = float(hold.t_s.iloc[len(hold) // 2]) if len(hold) else t_contact + 2.0
     slip_finger, _ = slipping_finger(water_cup)
     b = _finger(water_cup, slip_finger)
     return {
         "contact": (a, t_contact, finger),
-        "disengage": (_finger(cup, letting_go), t_release, letting_go),
+        "disengage": (a, t_release, finger),
         "slip": (b, slide_onset(b), slip_finger),
         "maintain": (a, t_hold, finger),
     }
