@@ -186,11 +186,32 @@ def self_motion_mix(
     """The matrix ``P + gain (I - P)`` for the finger's ``joints`` (local indices) at ``q``: P
     projects a joint error onto the joint motions that move the fingertip (the row space of
     its Jacobian), so the error's self-motion part (the motion that leaves the fingertip where
-    it is: a planar finger's three flexion joints have one) is scaled by ``gain`` and the rest
-    kept whole."""
-    J = finger_jacobian(finger, q)[:, joints]
-    P = np.linalg.pinv(J, rcond=1e-6) @ J
-    return P + gain * (np.eye(len(joints)) - P)
+    it is) is scaled by ``gain`` and the rest kept whole. Three parallel flexion joints move the
+    tip in a plane: their Jacobian has rank 2, the self-motion ``n`` is the cross product of two
+    of its rows, and ``P = I - n n^T``. Joints with no self-motion (fewer than three, like the
+    thumb's two flexion joints) give the identity."""
+    k = len(joints)
+    if k != 3:
+        return np.eye(k)
+    pos, axes, tip = _finger_frames(finger, np.asarray(q, float))
+    cols = [_cross(axes[j], tip - pos[j]) for j in joints]  # d tip / d q_j
+    rows = [[c[r] for c in cols] for r in range(3)]
+    best = max((_cross(rows[a], rows[b]) for a, b in ((0, 1), (0, 2), (1, 2))), key=_norm2)
+    size = math.sqrt(_norm2(best))
+    n = np.array(best) / size if size > 1e-12 else np.zeros(3)
+    return np.eye(3) - (1.0 - gain) * np.outer(n, n)
+
+
+def _cross(a, b) -> tuple[float, float, float]:
+    return (
+        float(a[1] * b[2] - a[2] * b[1]),
+        float(a[2] * b[0] - a[0] * b[2]),
+        float(a[0] * b[1] - a[1] * b[0]),
+    )
+
+
+def _norm2(v) -> float:
+    return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
 
 
 def finger_ik(

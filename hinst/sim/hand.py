@@ -7,13 +7,13 @@ Grip-force knob (paper: "the proportional coefficient was approximated as the pa
 control the robotic grasping force"): each flexion joint is driven towards its target angle by a
 velocity servo whose torque is bounded by ``kp * |q_target - q|`` (plus a small friction-breaking
 term). Wherever a finger is stopped by the object, the joint pushes with exactly the PD torque
-``kp * (q_target - q)``; in free motion it moves at the servo's speed. (A finger's flexion error
-is first mapped so that its self-motion, the joint motion that only turns the fingertip sphere
-in place, is driven weakly: see :meth:`SimHand.apply_servo`.) Letting pybullet's solver
-apply the bounded servo keeps the light finger links stable, which an explicit PD torque is not
-(the distal link's inertia is ~4e-6 kg m^2). Posture joints (finger rotation j0, thumb j12/j13)
-are held by a stiff servo that does not depend on ``kp``. The thumb's flexion gain is the sum of
-the opposing fingers' gains, so that it balances them.
+``kp * (q_target - q)``; in free motion it moves at the servo's speed. (An option, off by
+default, maps a finger's flexion error so that its self-motion, the joint motion that only turns
+the fingertip sphere in place, is driven weakly: see :meth:`SimHand.apply_servo`.) Letting
+pybullet's solver apply the bounded servo keeps the light finger links stable, which an
+explicit PD torque is not (the distal link's inertia is ~4e-6 kg m^2). Posture joints (finger
+rotation j0, thumb j12/j13) are held by a stiff servo that does not depend on ``kp``. The
+thumb's flexion gain is the sum of the opposing fingers' gains, so that it balances them.
 
 **Every joint's torque is bounded by the hand's actuator limit** (``max_joint_torque_nm``,
 0.5 N m: the effort limit of NVIDIA's Allegro models in Isaac Lab and IsaacGymEnvs; their
@@ -54,8 +54,10 @@ class HandConfig:
     skin_friction: float = 1.0
     mount_max_force_n: float = 400.0
     # the share of a finger's flexion error along its self-motion (the joint motion that leaves
-    # the fingertip where it is) that the servo drives; 1 is a plain joint servo
-    self_motion_gain: float = 0.1
+    # the fingertip where it is) that the servo drives: 1 (the default) is the plain joint
+    # servo; below 1 an option, not used by the studies (see SimHand.apply_servo)
+    self_motion_gain: float = 1.0
+    self_motion_refresh_s: float = 0.04  # the mapping is recomputed from the joints this often
 
 
 # which of the four joints of each finger is a posture joint (held stiffly) vs a flexion joint
@@ -148,11 +150,13 @@ class SimHand:
         pattern = _POSTURE[:4] * 3 + _POSTURE[4:]
         self._posture = pattern
         # each finger's flexion joints (indices into the 16), and the matrix that maps their
-        # error to the servo's (see apply_servo), refreshed from the joint readings every tick
+        # error to the servo's (see apply_servo), refreshed from the joint readings every
+        # self_motion_refresh_s
+        c = self.config
         self._flex = [[4 * f + j for j in range(4) if not pattern[4 * f + j]] for f in range(4)]
         self._mix = [np.eye(len(ix)).tolist() for ix in self._flex]
         self._servo_steps = 0
-        c = self.config
+        self._refresh_steps = max(1, round(c.self_motion_refresh_s / world.config.dt_s))
         self._gain_scale = [1.0 if k < 12 else c.thumb_gain_factor for k in range(16)]
         self._force_sum = [0.0] * 4
         self._force_steps = 0
@@ -184,8 +188,9 @@ class SimHand:
         that move the fingertip (the row space of its Jacobian), g = ``self_motion_gain``."""
         g = self.config.self_motion_gain
         for k, (finger, flex) in enumerate(zip(self.geometry.fingers, self._flex, strict=True)):
-            local = [i - 4 * k for i in flex]
-            self._mix[k] = self_motion_mix(finger, q[4 * k : 4 * k + 4], local, g).tolist()
+            if len(flex) == 3:  # the thumb's two flexion joints have no self-motion
+                local = [i - 4 * k for i in flex]
+                self._mix[k] = self_motion_mix(finger, q[4 * k : 4 * k + 4], local, g).tolist()
 
     def apply_servo(self) -> None:
         """Once per physics step: bounded servo torques towards the targets.
@@ -195,7 +200,9 @@ class SimHand:
         that moves the tip. The rest would turn the fingertip sphere in place and wipe it over
         the object (no contact force balances it). So the servo drives the flexion error mapped
         by ``P + g (I - P)`` (:meth:`_refresh_mix`), the self-motion part only weakly, enough to
-        bring an open finger to its posture."""
+        bring an open finger to its posture. That is an option (``self_motion_gain`` < 1): at
+        0.1 it changed no study's result beyond the spread between numerically equivalent runs,
+        and the mapping costs time every step, so the default is the plain joint servo."""
         c = self.config
         states = p.getJointStates(self.body, self.joints, physicsClientId=self.world.client)
         gain, vmax = c.servo_speed_gain_per_s, c.max_joint_speed_rad_s
@@ -203,7 +210,7 @@ class SimHand:
         pg = c.posture_gain_nm_per_rad
         q = [st[0] for st in states]
         if c.self_motion_gain != 1.0:
-            if self._servo_steps % 4 == 0:
+            if self._servo_steps % self._refresh_steps == 0:
                 self._refresh_mix(q)
             self._servo_steps += 1
         errors = [qt - qj for qt, qj in zip(self.q_target, q, strict=True)]
