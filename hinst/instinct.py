@@ -9,7 +9,9 @@ closure) to whatever hand there is.
 Rules (paper):
 
 * From no contact or unstable, positive contact changes sustained for 0.1 s -> stable; otherwise
-  stay unstable and keep increasing the grip (``kp += kp_step`` each tick).
+  stay unstable and keep increasing the grip (``kp += kp_step`` each tick). The grip rises from
+  the first felt touch, or, if none is felt, once the fingers have closed (a touch on a soft
+  object can stay below the pressure threshold at the initial grip).
 * In stable, a negative change -> unstable, and increase the grip at once.
 * Pressure back to baseline on every finger -> no contact. An unexpected no contact while the
   object should be held (lift, carry, hold, place) means it slipped out: the task failed.
@@ -199,6 +201,12 @@ class HinstController:
             if self._positive_run >= self._stable_ticks and contact:
                 self.state = GraspState.STABLE
             elif contact:
+                self.state = GraspState.UNSTABLE
+                self._raise()
+            elif phase is Phase.GRASP and self.closure >= 1.0:
+                # the fingers have closed and no touch is felt yet (a touch too light for the
+                # pressure threshold, on a soft object): the paper's "otherwise it remains in a
+                # transitional unstable state and continues to increase the grasping force"
                 self.state = GraspState.UNSTABLE
                 self._raise()
             elif phase in HOLDING_PHASES:

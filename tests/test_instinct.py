@@ -74,6 +74,21 @@ def test_grip_rises_while_unstable_and_stays_while_stable():
     assert s.log[-1].state is GraspState.STABLE and c.kp == kp_stable
 
 
+def test_a_touch_too_light_to_feel_still_gets_a_rising_grip_once_the_fingers_have_closed():
+    # paper: "otherwise it remains in a transitional unstable state and continues to increase
+    # the grasping force": a soft object pressed too lightly at the initial grip for the
+    # pressure threshold must not leave the grip at its initial value for ever
+    c = HinstController(THR)
+    s = Script(c)
+    s.run(Phase.APPROACH, 25)
+    closing = s.run(Phase.GRASP, 20)  # the fingers close in 0.5 s (25 ticks)
+    assert closing.kp_nm_per_rad == pytest.approx(c.config.kp_initial_nm_per_rad)
+    assert closing.state is GraspState.NO_CONTACT
+    closed = s.run(Phase.GRASP, 30)
+    assert closed.state is GraspState.UNSTABLE and not closed.stable
+    assert closed.kp_nm_per_rad > c.config.kp_initial_nm_per_rad + 20 * c.config.kp_step_nm_per_rad
+
+
 def test_slip_in_stable_goes_unstable_and_raises_grip_at_once():
     c = HinstController(THR)
     s = Script(c)
