@@ -155,6 +155,7 @@ class SimHand:
         c = self.config
         self._flex = [[4 * f + j for j in range(4) if not pattern[4 * f + j]] for f in range(4)]
         self._mix = [np.eye(len(ix)).tolist() for ix in self._flex]
+        self._mixing = c.self_motion_gain != 1.0
         self._servo_steps = 0
         self._refresh_steps = max(1, round(c.self_motion_refresh_s / world.config.dt_s))
         self._gain_scale = [1.0 if k < 12 else c.thumb_gain_factor for k in range(16)]
@@ -192,6 +193,16 @@ class SimHand:
                 local = [i - 4 * k for i in flex]
                 self._mix[k] = self_motion_mix(finger, q[4 * k : 4 * k + 4], local, g).tolist()
 
+    def _mix_flexion_errors(self, errors: list[float], q: list[float]) -> None:
+        """Map each finger's flexion errors in place (refreshing the maps when due)."""
+        if self._servo_steps % self._refresh_steps == 0:
+            self._refresh_mix(q)
+        self._servo_steps += 1
+        for flex, mix in zip(self._flex, self._mix, strict=True):
+            e = [errors[i] for i in flex]
+            for row, i in zip(mix, flex, strict=True):
+                errors[i] = sum(m * x for m, x in zip(row, e, strict=True))
+
     def apply_servo(self) -> None:
         """Once per physics step: bounded servo torques towards the targets.
 
@@ -208,17 +219,9 @@ class SimHand:
         gain, vmax = c.servo_speed_gain_per_s, c.max_joint_speed_rad_s
         kp, tmax, stic = self.kp, c.max_joint_torque_nm, c.stiction_torque_nm
         pg = c.posture_gain_nm_per_rad
-        q = [st[0] for st in states]
-        if c.self_motion_gain != 1.0:
-            if self._servo_steps % self._refresh_steps == 0:
-                self._refresh_mix(q)
-            self._servo_steps += 1
-        errors = [qt - qj for qt, qj in zip(self.q_target, q, strict=True)]
-        if c.self_motion_gain != 1.0:
-            for flex, mix in zip(self._flex, self._mix, strict=True):
-                e = [errors[i] for i in flex]
-                for row, i in zip(mix, flex, strict=True):
-                    errors[i] = sum(m * x for m, x in zip(row, e, strict=True))
+        errors = [qt - st[0] for qt, st in zip(self.q_target, states, strict=True)]
+        if self._mixing:
+            self._mix_flexion_errors(errors, [st[0] for st in states])
         vel = []
         force = []
         for err, scale, posture in zip(errors, self._gain_scale, self._posture, strict=True):

@@ -48,7 +48,8 @@ class PhysicsConfig:
     # rolling resistance of the table as a lever arm (m): Bullet multiplies it by the object's
     # friction (0.3-1.0), so a ball on it resists a rolling torque of 0.3-1 mm times its weight,
     # between hardened steel on steel (0.1 mm) and wood on wood (1.5 mm) in published tables
-    # (data/sources/hand_and_benchmarks.md, section 5). Without it a dropped ball rolled on
+    # (data/sources/hand_and_benchmarks.md, section 5). Without it a dropped ball rolled on at
+    # its speed, off the table
     table_rolling_friction_m: float = 0.001
     erp: float = 0.2
     contact_erp: float = 0.2
