@@ -266,7 +266,10 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
       marker, takes every finger that reaches along it: two fingertips alone let it spin about
       the squeeze axis).
 
-    ``firmer`` (a retry after a failed attempt): a pinch or fingertip pinch becomes a wrap."""
+    ``firmer`` (a retry after a failed attempt): a pinch or fingertip pinch becomes a wrap if
+    the index and ring fingers reach the object from above (:func:`_row_reaches_from_above`,
+    the pinch's own test of which fingers take part) and it is no narrower than
+    ``small_width_m``; otherwise the retry keeps the grasp and only grips harder."""
     c = config or GraspConfig()
     if view.shape_class == "flat":
         return "edge"
@@ -274,11 +277,32 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
     if from_the_side(view, c):
         return "wrap" if firmer or height >= c.tall_aspect * width else "pinch"
     bulky = width > c.pinch_max_width_m or visible_volume_m3(view) > c.bulky_volume_m3
-    if bulky or (firmer and width >= c.small_width_m):
+    # a wrap closes the whole row of fingers round the object: from above that needs the index
+    # and ring fingers to reach it, else it is the same pinch with the palm pressed on top (a
+    # 4 cm ball is squeezed out from under it)
+    if bulky or (firmer and width >= c.small_width_m and _row_reaches_from_above(view, c)):
         return "wrap"
     if width < c.small_width_m and length < 2 * c.finger_spread_m:
         return "fingertip"
     return "pinch"
+
+
+def _lump_contact_height(view: Located, kind: str, c: GraspConfig) -> float:
+    """Where the fingertips close on a lump taken from above (their centres' height)."""
+    height = view.extents_m[2]
+    if _round(view):
+        z = c.round_grasp_height * height / 2
+    else:
+        fraction = c.wrap_grasp_height if kind == "wrap" else 0.5
+        z = max(fraction * height, height + c.palm_clearance_m - (c.tip_depth_m - 0.011))
+    return max(z, c.min_tip_height_m)
+
+
+def _row_reaches_from_above(view: Located, c: GraspConfig) -> bool:
+    """Whether the index and ring fingers, either side of the middle one along the fingers'
+    row, would meet the object in a wrap from above (see :func:`_fingers_that_reach`)."""
+    z = _lump_contact_height(view, "wrap", c)
+    return all(_fingers_that_reach(view, False, z, c))
 
 
 def _fingers_that_reach(
@@ -400,15 +424,11 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
     x, y = view.position_world_m[0], view.position_world_m[1]
     squeeze_yaw = view.yaw_rad + math.pi / 2  # across the width (the narrow horizontal extent)
     side = from_the_side(view, c)  # cups from the side (the paper's rule), the rest from above
-    round_ = _round(view)
     if side:
         z_contact = min(max(height / 2, c.side_min_contact_m), height - c.tip_below_top_m)
-    elif round_:
-        z_contact = c.round_grasp_height * height / 2
+        z_contact = max(z_contact, c.min_tip_height_m)
     else:
-        fraction = c.wrap_grasp_height if kind == "wrap" else 0.5
-        z_contact = max(fraction * height, height + c.palm_clearance_m - (c.tip_depth_m - 0.011))
-    z_contact = max(z_contact, c.min_tip_height_m)
+        z_contact = _lump_contact_height(view, kind, c)
     half = _half_width_at(view, min(z_contact, height))
     half_open = _max_half_width_above(view, z_contact)
     depth = c.tip_depth_m

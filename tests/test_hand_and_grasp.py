@@ -225,6 +225,10 @@ def test_a_retry_chooses_a_firmer_grasp():
     mug = view(0.08, 0.08, 0.095, shape="cup")
     assert grasp_kind(mug) == "pinch" and grasp_kind(mug, firmer=True) == "wrap"
     assert grasp_kind(view(0.06, 0.05, 0.04), firmer=True) == "wrap"
+    # a 4 cm ball: the index and ring fingers would miss it, so a wrap from above would only
+    # press the palm on its top; the retry keeps the pinch (and grips harder)
+    ball = view(0.037, 0.036, 0.041, flat_top=False)
+    assert grasp_kind(ball) == "pinch" and grasp_kind(ball, firmer=True) == "pinch"
 
 
 def test_a_wrap_from_the_side_closes_on_a_round_objects_far_half_and_pulls_into_the_palm():
