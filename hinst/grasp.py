@@ -45,7 +45,7 @@ from functools import lru_cache
 import numpy as np
 
 from hinst.geometry import matrix_to_quaternion
-from hinst.hand_model import TIP_RADIUS_M, HandGeometry, finger_ik
+from hinst.hand_model import POSTURE_JOINT, TIP_RADIUS_M, HandGeometry, finger_ik
 from hinst.perception import Located
 
 GRASP_KINDS = ("pinch", "fingertip", "wrap", "edge")
@@ -76,6 +76,9 @@ class GraspConfig:
     side_min_contact_m: float = 0.064  # side grasp: the palm (11.3 cm tall) clears the table
     hook_above_contact_m: float = 0.025  # use the hooked pre-shape if the top is this far above
     max_open_span_m: float = 0.15  # widest fingertip-centre span the hand opens to (IK reach)
+    # an option, off by default (see hold_posture_at_touch): the close target keeps the stiffly
+    # held posture joints where they are at the touch, so that only the grip gain squeezes
+    posture_at_touch: bool = False
     # the rule (see grasp_kind)
     small_width_m: float = 0.035  # narrower than this: a fingertip pinch
     pinch_max_width_m: float = 0.085  # wider than this across: a wrap
@@ -194,6 +197,30 @@ def _posture(
         q.extend(float(v) for v in qf)
         worst = max(worst, err)
     return tuple(q), worst
+
+
+POSTURE_JOINTS = tuple(i for i, posture in enumerate(POSTURE_JOINT) if posture)
+
+
+def hold_posture_at_touch(q_close: tuple[float, ...], q_touch: tuple[float, ...]) -> tuple:
+    """The close target with the posture joints where they are when the fingertips touch the
+    object (``q_touch``): an option (``GraspConfig.posture_at_touch``), not used by the studies.
+
+    The posture joints are held by a stiff servo whatever the grip gain, and the thumb closes
+    partly with two of them: between the touch and the fingertips meeting on the axis its j12
+    and j13 turn 0.25-0.6 rad (4-10 cm across). So with the studies' close target the thumb
+    pushes with the stiff servo: against a fixed box, 5.6-25 times the fingers
+    together at its default gain, and still 4.9-8.2 times at a third of it
+    (``benchmarks/opposition.py``). Held at the touch, its push falls to 1.8-2.9 times theirs
+    (9 times at 8 cm across) and only partly follows its gain. In a pickup the thumb then no
+    longer shoves the object into the fingers: the soap bar was picked 4 of 4 at once (it had
+    turned over in the hand), but the grape 0 of 3 (the fingertip pinch's 0.4 N at Kp 0.26
+    let it slide). Making j13 flex with the grip gain instead moved the catalog's failures
+    (the paper box 9 of 10, the ping-pong ball 1 of 10): the thumb needs a rule of its own."""
+    q = list(q_close)
+    for i in POSTURE_JOINTS:
+        q[i] = q_touch[i]
+    return tuple(q)
 
 
 def parked_hand(config: GraspConfig | None = None) -> tuple[tuple[float, ...], tuple[float, ...]]:
@@ -389,6 +416,10 @@ def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open) -> Grasp | None:
     q_close, err = _posture(
         round(c.closed_span_m * 1000), round(c.tip_depth_m * 1000), spread_mm, False
     )
+    if c.posture_at_touch:
+        touch_mm = round(2 * (half + TIP_RADIUS_M) * 1000)
+        q_touch, _ = _posture(touch_mm, round(c.tip_depth_m * 1000), spread_mm, False)
+        q_close = hold_posture_at_touch(q_close, q_touch)
     return Grasp(
         yaw_rad=math.pi / 2,  # the squeeze axis is vertical
         palm_position_m=tuple(float(v) for v in palm),
@@ -448,6 +479,9 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
         joins = (True, True, True, True)
     else:
         joins = _fingers_that_reach(view, side, z_contact, c)
+    if c.posture_at_touch:
+        touch_mm = round(2 * (half + TIP_RADIUS_M) * 1000)
+        q_close = hold_posture_at_touch(q_close, _posture(touch_mm, depth_mm, spread_mm, False)[0])
     # a finger that does not take part keeps its pre-shape
     q_close = tuple(
         qc if joins[k // 4] else qo for k, (qo, qc) in enumerate(zip(q_open, q_close, strict=True))

@@ -22,6 +22,9 @@ import numpy as np
 from hinst.geometry import rpy_matrix, unit_axis_angle_matrix
 
 FINGERS = ("index", "middle", "ring", "thumb")
+# which of the 16 joints the hand holds by a stiff posture servo that does not scale with the
+# grip gain (each finger's rotation j0, the thumb's j12 and j13); the rest flex with the gain
+POSTURE_JOINT = (True, False, False, False) * 3 + (True, True, False, False)
 TIP_RADIUS_M = 0.012  # fingertip collision sphere / sensor pad radius (Allegro tip)
 
 

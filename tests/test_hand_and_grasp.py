@@ -231,6 +231,24 @@ def test_a_retry_chooses_a_firmer_grasp():
     assert grasp_kind(ball) == "pinch" and grasp_kind(ball, firmer=True) == "pinch"
 
 
+def test_the_posture_at_touch_option_holds_only_the_stiff_joints_where_the_fingertips_touch():
+    from hinst.grasp import POSTURE_JOINTS, GraspConfig, choose_grasp
+    from hinst.hand_model import POSTURE_JOINT
+
+    bar = view(0.09, 0.06, 0.034)
+    plain = choose_grasp(bar)
+    held = choose_grasp(bar, GraspConfig(posture_at_touch=True))
+    assert POSTURE_JOINTS == (0, 4, 8, 12, 13) and sum(POSTURE_JOINT) == 5
+    moved = [i for i in range(16) if abs(plain.q_close[i] - held.q_close[i]) > 1e-9]
+    # the thumb's stiff joints turn on past the touch in the plain close target; held, they
+    # stay where the fingertips touch, and every flexion joint keeps its target
+    assert {12, 13} <= set(moved) <= set(POSTURE_JOINTS)
+    assert held.q_open == plain.q_open
+    # the thumb's j12 and j13 would turn 0.25 rad or more past the touch of a 6 cm bar
+    assert abs(plain.q_close[12] - held.q_close[12]) > 0.2
+    assert abs(plain.q_close[13] - held.q_close[13]) > 0.2
+
+
 def test_a_wrap_from_the_side_closes_on_a_round_objects_far_half_and_pulls_into_the_palm():
     # a power grasp: the fingertips aim beyond the object's axis, so that their contact normals
     # lean towards the palm (a pinch across the axis would leave the palm out of the grip)

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 import pybullet as p
 
-from hinst.hand_model import HandGeometry, self_motion_mix, urdf_text
+from hinst.hand_model import POSTURE_JOINT, HandGeometry, self_motion_mix, urdf_text
 from hinst.sim.urdf import cached_urdf
 from hinst.sim.world import ContactPoint, World
 
@@ -58,10 +58,6 @@ class HandConfig:
     # servo; below 1 an option, not used by the studies (see SimHand.apply_servo)
     self_motion_gain: float = 1.0
     self_motion_refresh_s: float = 0.04  # the mapping is recomputed from the joints this often
-
-
-# which of the four joints of each finger is a posture joint (held stiffly) vs a flexion joint
-_POSTURE = (True, False, False, False, True, True, False, False)  # finger pattern, thumb pattern
 
 
 def _urdf_path(geometry: HandGeometry) -> Path:
@@ -147,7 +143,7 @@ class SimHand:
         self.set_mount(self.position_m, self.orientation)
         self.q_target = [float(v) for v in q0]
         self.kp = 0.0
-        pattern = _POSTURE[:4] * 3 + _POSTURE[4:]
+        pattern = POSTURE_JOINT
         self._posture = pattern
         # each finger's flexion joints (indices into the 16), and the matrix that maps their
         # error to the servo's (see apply_servo), refreshed from the joint readings every
