@@ -25,8 +25,8 @@ The grasp kinds, chosen by :func:`grasp_kind` (the documented rule):
   short (so its centre of mass stays on the table), then the hand pinches the overhang from the
   side, the thumb below.
 
-After a failed attempt the retry may choose a firmer kind (``firmer``: a pinch becomes a wrap),
-as well as a higher grip.
+After a failed attempt the retry may choose a firmer kind (``firmer``: a pinch becomes a wrap
+if the whole row of fingers reaches the object, else it stays a pinch), as well as a higher grip.
 
 A grasp gives two finger postures from inverse kinematics of the hand model: ``q_open`` with
 the fingertips outside the object by ``clearance_m`` and ``q_close``, the closed pinch (the
