@@ -214,9 +214,10 @@ def hold_posture_at_touch(q_close: tuple[float, ...], q_touch: tuple[float, ...]
     (``benchmarks/opposition.py``). Held at the touch, its push falls to 1.8-2.9 times theirs
     (9 times at 8 cm across) and only partly follows its gain. In a pickup the thumb then no
     longer shoves the object into the fingers: the soap bar was picked 4 of 4 at once (it had
-    turned over in the hand), but the grape 0 of 3 (the fingertip pinch's 0.4 N at Kp 0.26
-    let it slide). Making j13 flex with the grip gain instead moved the catalog's failures
-    (the paper box 9 of 10, the ping-pong ball 1 of 10): the thumb needs a rule of its own."""
+    turned over in the hand), but the catalog fell to 73.7 % (445 trials; the wrapped can,
+    metal bottle and hand-soap bottle 0 of 10, the grape 2 of 10: the stiff push is what holds
+    them today). Making j13 flex with the grip gain instead gave 89.0 % (365 trials) at a
+    third of the thumb's gain: the thumb needs a rule of its own."""
     q = list(q_close)
     for i in POSTURE_JOINTS:
         q[i] = q_touch[i]
