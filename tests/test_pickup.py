@@ -185,3 +185,26 @@ def test_a_retry_waits_until_the_dropped_object_lies_still_before_it_plans(catal
     retry_looks = [v for a, v in looks if a == 1]
     assert retry_looks[0] > 0.005, looks  # just after the drop it still rolled
     assert retry_looks[-1] < 0.001, looks  # the grasp was planned once it lay still
+
+
+def test_an_object_that_fell_off_the_table_is_judged_so_not_toppled(catalog):
+    # an object picked at the table's edge is set down overhanging it; one that then fell off
+    # (a phone, lying 16 cm below the table's top) was judged "toppled" by its tilt
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from hinst.experiments.pickup import PickupConfig, PickupEpisode
+    from hinst.sim.bodies import build_object
+    from hinst.sim.world import World
+
+    spec = catalog["notebook"]
+    with World() as w:
+        body = build_object(w, spec, (0.0, 0.0), 0.0)
+        ep = SimpleNamespace(world=w, obj=body, spec=spec, config=PickupConfig())
+        here = np.array(w.pose(body)[0])
+        assert PickupEpisode._judge_placement(ep, here, here) == "success"
+        w.set_pose(body, (0.6, 0.0, -0.16), (0.0, 0.7071, 0.0, 0.7071))  # on its edge, below
+        assert PickupEpisode._judge_placement(ep, here, here) == "fell_off_table"
+        w.set_pose(body, (0.0, 0.0, 0.03), (0.0, 0.7071, 0.0, 0.7071))  # turned over, on top
+        assert PickupEpisode._judge_placement(ep, here, here) == "toppled"

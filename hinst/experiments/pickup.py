@@ -16,6 +16,8 @@ Outcome (decided from the simulation, never from the controller's belief):
   or lowering.
 * ``dropped``: it was lost while being carried sideways.
 * ``toppled`` / ``not_released``: set down but fell over, or still in the hand after retreat.
+* ``fell_off_table``: set down, then its centre lay below the table's top (it fell off the
+  table, or hangs from its edge: an object picked at the edge is set down overhanging it).
 * success: none of these, and it rests on the table within 4 cm of the set-down point.
 
 "Lost" means the hand no longer touches the object for 60 ms (three ticks), or its centre moved
@@ -50,6 +52,7 @@ FAILURE_MODES = (
     "disturbed",
     "toppled",
     "not_released",
+    "fell_off_table",
 )
 
 
@@ -629,11 +632,14 @@ class PickupEpisode(Episode):
         )
 
     def _judge_placement(self, placed: np.ndarray, expected: np.ndarray) -> str:
-        """After the retreat: still held, fallen over, set down elsewhere, or success."""
+        """After the retreat: still held, fallen off the table, fallen over, set down elsewhere,
+        or success."""
         c = self.config
         pos = self.world.pose(self.obj)[0]
         if pos[2] > self.spec.extents_m[2] / 2 + 0.03:
             return "not_released"
+        if pos[2] < 0.0:  # its centre below the table's top
+            return "fell_off_table"
         axis_z = self.world.rotation(self.obj)[2, 2]  # the body's z axis against world z
         tilt = math.radians(35)
         if self.spec.shape == "cylinder" and self.spec.lying:

@@ -16,6 +16,8 @@ FAILURE_COLORS = {
     "crushed": "#8e44ad",
     "toppled": "#34495e",
     "not_released": "#16a085",
+    "fell_off_table": "#e74c3c",
+    "disturbed": "#f1c40f",
 }
 
 
