@@ -208,3 +208,13 @@ def test_an_object_that_fell_off_the_table_is_judged_so_not_toppled(catalog):
         assert PickupEpisode._judge_placement(ep, here, here) == "fell_off_table"
         w.set_pose(body, (0.0, 0.0, 0.03), (0.0, 0.7071, 0.0, 0.7071))  # turned over, on top
         assert PickupEpisode._judge_placement(ep, here, here) == "toppled"
+    # a ball never topples, and the place was read before the retreat: one that rolled off the
+    # table after the hand let go (ping-pong, seed 1: 1.8 m down) was judged a success
+    ball = catalog["ping_pong_ball"]
+    with World() as w:
+        body = build_object(w, ball, (0.0, 0.3), 0.0)
+        ep = SimpleNamespace(world=w, obj=body, spec=ball, config=PickupConfig())
+        placed = np.array(w.pose(body)[0])
+        assert PickupEpisode._judge_placement(ep, placed, placed) == "success"
+        w.set_pose(body, (0.0, 0.64, -1.77))
+        assert PickupEpisode._judge_placement(ep, placed, placed) == "fell_off_table"
