@@ -14,8 +14,8 @@ over the last half of the hold are read. Prints, per close target and thumb fact
 push against the fingers' together (their ratio: 1 = balanced). The close targets: the studies'
 (the fingertips meeting on the squeeze axis), and the option ``GraspConfig.posture_at_touch``
 (the same, with the stiffly held posture joints kept where they are at the touch: the thumb's
-j12 and j13 otherwise turn on 0.2-0.35 rad, and push with the stiff servo whatever the grip
-gain). No object is tuned; nothing is stored.
+j12 and j13 otherwise turn on 0.25-0.6 rad at 4-10 cm across, and push with the stiff servo
+whatever the grip gain). No object is tuned; nothing is stored.
 
 Usage: python benchmarks/opposition.py [--widths 0.02,0.04,0.06,0.08] [--factors 1,2,3]
        [--kp 0.2] [--hold-s 1.0]
