@@ -202,9 +202,12 @@ def _posture(
 POSTURE_JOINTS = tuple(i for i, posture in enumerate(POSTURE_JOINT) if posture)
 
 
-def hold_posture_at_touch(q_close: tuple[float, ...], q_touch: tuple[float, ...]) -> tuple:
+def hold_posture_at_touch(
+    q_close: tuple[float, ...], half_width_m: float, depth_mm: int, spread_mm: int
+) -> tuple[float, ...]:
     """The close target with the posture joints where they are when the fingertips touch the
-    object (``q_touch``): an option (``GraspConfig.posture_at_touch``), not used by the studies.
+    object (half as wide as ``half_width_m`` across the squeeze axis; the pinch posture at that
+    span): an option (``GraspConfig.posture_at_touch``), not used by the studies.
 
     The posture joints are held by a stiff servo whatever the grip gain, and the thumb closes
     partly with two of them: between the touch and the fingertips meeting on the axis its j12
@@ -218,6 +221,8 @@ def hold_posture_at_touch(q_close: tuple[float, ...], q_touch: tuple[float, ...]
     metal bottle and hand-soap bottle 0 of 10, the grape 2 of 10: the stiff push is what holds
     them today). Making j13 flex with the grip gain instead gave 89.0 % (365 trials) at a
     third of the thumb's gain: the thumb needs a rule of its own."""
+    touch_mm = round(2 * (half_width_m + TIP_RADIUS_M) * 1000)
+    q_touch, _ = _posture(touch_mm, depth_mm, spread_mm, False)
     q = list(q_close)
     for i in POSTURE_JOINTS:
         q[i] = q_touch[i]
@@ -418,9 +423,7 @@ def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open) -> Grasp | None:
         round(c.closed_span_m * 1000), round(c.tip_depth_m * 1000), spread_mm, False
     )
     if c.posture_at_touch:
-        touch_mm = round(2 * (half + TIP_RADIUS_M) * 1000)
-        q_touch, _ = _posture(touch_mm, round(c.tip_depth_m * 1000), spread_mm, False)
-        q_close = hold_posture_at_touch(q_close, q_touch)
+        q_close = hold_posture_at_touch(q_close, half, round(c.tip_depth_m * 1000), spread_mm)
     return Grasp(
         yaw_rad=math.pi / 2,  # the squeeze axis is vertical
         palm_position_m=tuple(float(v) for v in palm),
@@ -481,8 +484,7 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
     else:
         joins = _fingers_that_reach(view, side, z_contact, c)
     if c.posture_at_touch:
-        touch_mm = round(2 * (half + TIP_RADIUS_M) * 1000)
-        q_close = hold_posture_at_touch(q_close, _posture(touch_mm, depth_mm, spread_mm, False)[0])
+        q_close = hold_posture_at_touch(q_close, half, depth_mm, spread_mm)
     # a finger that does not take part keeps its pre-shape
     q_close = tuple(
         qc if joins[k // 4] else qo for k, (qo, qc) in enumerate(zip(q_open, q_close, strict=True))

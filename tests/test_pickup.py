@@ -187,9 +187,9 @@ def test_a_retry_waits_until_the_dropped_object_lies_still_before_it_plans(catal
     assert retry_looks[-1] < 0.001, looks  # the grasp was planned once it lay still
 
 
-def test_an_object_that_fell_off_the_table_is_judged_so_not_toppled(catalog):
-    # an object picked at the table's edge is set down overhanging it; one that then fell off
-    # (a phone, lying 16 cm below the table's top) was judged "toppled" by its tilt
+def _judged(spec, xy, moves):
+    """The judge's outcome with the object set down at ``xy`` (its set-down point), then after
+    each of ``moves`` (position, orientation) in turn."""
     from types import SimpleNamespace
 
     import numpy as np
@@ -198,23 +198,31 @@ def test_an_object_that_fell_off_the_table_is_judged_so_not_toppled(catalog):
     from hinst.sim.bodies import build_object
     from hinst.sim.world import World
 
-    spec = catalog["notebook"]
     with World() as w:
-        body = build_object(w, spec, (0.0, 0.0), 0.0)
+        body = build_object(w, spec, xy, 0.0)
         ep = SimpleNamespace(world=w, obj=body, spec=spec, config=PickupConfig())
-        here = np.array(w.pose(body)[0])
-        assert PickupEpisode._judge_placement(ep, here, here) == "success"
-        w.set_pose(body, (0.6, 0.0, -0.16), (0.0, 0.7071, 0.0, 0.7071))  # on its edge, below
-        assert PickupEpisode._judge_placement(ep, here, here) == "fell_off_table"
-        w.set_pose(body, (0.0, 0.0, 0.03), (0.0, 0.7071, 0.0, 0.7071))  # turned over, on top
-        assert PickupEpisode._judge_placement(ep, here, here) == "toppled"
+        placed = np.array(w.pose(body)[0])
+        outcomes = [PickupEpisode._judge_placement(ep, placed, placed)]
+        for position, orientation in moves:
+            w.set_pose(body, position, orientation)
+            outcomes.append(PickupEpisode._judge_placement(ep, placed, placed))
+    return outcomes
+
+
+def test_an_object_that_fell_off_the_table_is_judged_so_not_toppled(catalog):
+    # an object picked at the table's edge is set down overhanging it; one that then fell off
+    # (a phone, lying 16 cm below the table's top) was judged "toppled" by its tilt
+    on_edge = (0.0, 0.7071, 0.0, 0.7071)
+    below, turned_over = ((0.6, 0.0, -0.16), on_edge), ((0.0, 0.0, 0.03), on_edge)
+    assert _judged(catalog["notebook"], (0.0, 0.0), [below, turned_over]) == [
+        "success",
+        "fell_off_table",
+        "toppled",
+    ]
     # a ball never topples, and the place was read before the retreat: one that rolled off the
     # table after the hand let go (ping-pong, seed 1: 1.8 m down) was judged a success
-    ball = catalog["ping_pong_ball"]
-    with World() as w:
-        body = build_object(w, ball, (0.0, 0.3), 0.0)
-        ep = SimpleNamespace(world=w, obj=body, spec=ball, config=PickupConfig())
-        placed = np.array(w.pose(body)[0])
-        assert PickupEpisode._judge_placement(ep, placed, placed) == "success"
-        w.set_pose(body, (0.0, 0.64, -1.77))
-        assert PickupEpisode._judge_placement(ep, placed, placed) == "fell_off_table"
+    rolled_off = ((0.0, 0.64, -1.77), (0.0, 0.0, 0.0, 1.0))
+    assert _judged(catalog["ping_pong_ball"], (0.0, 0.3), [rolled_off]) == [
+        "success",
+        "fell_off_table",
+    ]

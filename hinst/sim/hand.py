@@ -13,7 +13,9 @@ the fingertip sphere in place, is driven weakly: see :meth:`SimHand.apply_servo`
 pybullet's solver apply the bounded servo keeps the light finger links stable, which an
 explicit PD torque is not (the distal link's inertia is ~4e-6 kg m^2). Posture joints (finger
 rotation j0, thumb j12/j13) are held by a stiff servo that does not depend on ``kp``. The
-thumb's flexion gain is the sum of the opposing fingers' gains, so that it balances them.
+thumb's flexion gain is the sum of the opposing fingers' gains, meant to balance them; it does
+not, because the thumb also closes with j12/j13 (``benchmarks/opposition.py``: against a fixed
+box it pushes 5.6-25 times the fingers together; see the README).
 
 **Every joint's torque is bounded by the hand's actuator limit** (``max_joint_torque_nm``,
 0.5 N m: the effort limit of NVIDIA's Allegro models in Isaac Lab and IsaacGymEnvs; their
