@@ -226,3 +226,22 @@ def test_an_object_that_fell_off_the_table_is_judged_so_not_toppled(catalog):
         "success",
         "fell_off_table",
     ]
+
+
+def test_the_set_down_point_stays_on_the_table_for_an_object_that_rolled_far(catalog):
+    # a retry carried a ping-pong ball that had rolled to y = 0.35 m another 0.25 m along +y
+    # and set it down past the table's edge (0.45 m) in the air (seed 1): it fell to the floor
+    from types import SimpleNamespace
+
+    from hinst.experiments.pickup import PickupConfig, PickupEpisode
+
+    c = PickupConfig()
+    edge = c.grasp.table_half_m
+    for seen_y in (0.0, 0.05, 0.1, 0.2, 0.35, 0.42):
+        view = SimpleNamespace(position_world_m=(0.0, seen_y, 0.02))
+        carry = PickupEpisode._carry_y_m(SimpleNamespace(config=c, view=view))
+        assert abs(carry) == c.carry_distance_m
+        assert abs(seen_y + carry) <= edge - c.place_margin_m, (seen_y, carry)
+    # an object where it starts is carried along +y, as always
+    start = SimpleNamespace(config=c, view=SimpleNamespace(position_world_m=(0.0, 0.0, 0.02)))
+    assert PickupEpisode._carry_y_m(start) > 0

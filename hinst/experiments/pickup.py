@@ -71,6 +71,10 @@ class PickupConfig:
     liftoff_s: float = 0.6
     lift_s: float = 0.7
     carry_distance_m: float = 0.25
+    # the set-down point stays this far inside the table's far edge (about the largest object's
+    # half-length and the place tolerance): a retry of an object that rolled far along +y
+    # carries it along -y instead, rather than setting it down past the edge
+    place_margin_m: float = 0.10
     carry_s: float = 1.2  # minimum jerk: peak acceleration 5.77 d / T^2 = 1.0 m/s^2
     hold_s: float = 0.5
     place_s: float = 0.8
@@ -556,7 +560,7 @@ class PickupEpisode(Episode):
 
     def _attempt(self, grasp: Grasp) -> TryRecord:
         """(A flat object: push it to the table's edge first.) Approach, grasp, lift, carry
-        ``carry_distance_m`` along +y, hold, lower, release."""
+        ``carry_distance_m`` along +y (or -y: :meth:`_carry_y_m`), hold, lower, release."""
         c = self.config
         if grasp.push_to_m is not None:
             grasp = self._push_to_edge(grasp)
@@ -568,7 +572,7 @@ class PickupEpisode(Episode):
         record, ended = self._grasp_and_lift(grasp)
         if record is not None:
             return record
-        carry_goal = self._lift_goal + np.array([0.0, c.carry_distance_m, 0.0])
+        carry_goal = self._lift_goal + np.array([0.0, self._carry_y_m(), 0.0])
         place_goal = carry_goal - np.array([0.0, 0.0, c.lift_height_m - 0.003])
         if not ended:
             stages = (
@@ -597,6 +601,16 @@ class PickupEpisode(Episode):
         self._open_and_rise(grasp)
         expected = place_goal + self.watch.reference_offset_m
         return self._record(self._judge_placement(placed, expected), False)
+
+    def _carry_y_m(self) -> float:
+        """The carry along y: ``carry_distance_m`` along +y, or along -y if that would set the
+        object down (where the camera last saw it, plus the carry) less than ``place_margin_m``
+        inside the table's edge. The robot knows its table; it reads no object's spec."""
+        c = self.config
+        seen_y = self.view.position_world_m[1]
+        if seen_y + c.carry_distance_m > c.grasp.table_half_m - c.place_margin_m:
+            return -c.carry_distance_m
+        return c.carry_distance_m
 
     def _disturbance_held(self) -> bool:
         """The disturbance check: push the held object along six directions in turn; True if
