@@ -245,3 +245,57 @@ def test_the_set_down_point_stays_on_the_table_for_an_object_that_rolled_far(cat
     # an object where it starts is carried along +y, as always
     start = SimpleNamespace(config=c, view=SimpleNamespace(position_world_m=(0.0, 0.0, 0.02)))
     assert PickupEpisode._carry_y_m(start) > 0
+
+
+def test_a_lowering_is_transport_until_it_nears_its_goal():
+    # Episode.move(far=(phase, d)): ticks ending farther than d from the goal run in ``phase``
+    # (the place's lowering: a negative change up there is a slip, not a touchdown)
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from hinst.experiments.episode import Episode
+    from hinst.instinct import GraspState, GripCommand, Phase
+
+    class Recorded(Episode):
+        def __init__(self):
+            self.hand = SimpleNamespace(position_m=np.array([0.0, 0.0, 0.10]))
+            self.seen: list[tuple[Phase, float]] = []
+
+        def step_tick(self, phase, mount_at=None):
+            self.hand.position_m = np.array(mount_at(1.0))
+            self.seen.append((phase, float(self.hand.position_m[2])))
+            return GripCommand(0.1, 1.0, GraspState.STABLE, stable=True)
+
+    ep = Recorded()
+    ep.move(Phase.PLACE, (0.0, 0.0, 0.0), 0.8, gated=False, far=(Phase.CARRY, 0.04))
+    phases = [ph for ph, _ in ep.seen]
+    assert phases[0] is Phase.CARRY and phases[-1] is Phase.PLACE
+    switch = phases.index(Phase.PLACE)
+    assert all(ph is Phase.PLACE for ph in phases[switch:])  # one switch, then place
+    assert all(z > 0.04 for ph, z in ep.seen if ph is Phase.CARRY)
+    assert all(z <= 0.04 + 1e-12 for ph, z in ep.seen if ph is Phase.PLACE)
+
+
+def test_an_edge_grasped_book_is_let_go_at_the_table_and_not_dragged_off(catalog):
+    # the notebook, picked at the table's edge with the thumb under it: the arm's acceleration
+    # as it started down took load off the thumb, which the touch read as the touchdown, and
+    # the hand let go 9 cm above the table (seed 0); set down lower, it lies on the thumb, which
+    # backing off dragged over the table's edge (seed 1)
+    from hinst.controllers import make_controller
+    from hinst.experiments.pickup import PickupEpisode
+    from hinst.instinct import Phase
+
+    heights: list[float] = []
+
+    class Recorded(PickupEpisode):
+        def after_tick(self, phase, fingers, pv, iv, cmd):
+            super().after_tick(phase, fingers, pv, iv, cmd)
+            if phase is Phase.RELEASE and not heights:
+                heights.append(self.world.pose(self.obj)[0][2] - self.watch.z_start_m)
+
+    r = Recorded(catalog["notebook"], make_controller("hinst"), seed=0).run()
+    assert r.grasp["type"] == "edge" and r.success, r.failure
+    assert heights and heights[0] < 0.02, heights
+    r = run_pickup(catalog["notebook"], make_controller("hinst"), seed=1)[0]
+    assert r.tries[-1].grasp["type"] == "edge" and r.success, r.failure

@@ -115,15 +115,18 @@ class Episode:
         until=None,
         on_progress: Callable[[float, float], None] | None = None,
         whole_ticks: bool = False,
+        far: tuple[object, float] | None = None,
     ) -> GripCommand:
         """Move the mount to ``goal`` along a minimum-jerk path in ``duration_s``; a gated move
         makes no progress while the last command was not stable (at most ``max_wait_s`` of
         waiting in all). Stops early when ``until(cmd)`` is true. ``on_progress(p0, p1)`` is
         called before each tick with the path fraction it covers. ``whole_ticks``: an ungated
         move in exactly ``round(duration_s / tick_s)`` ticks, tick ``i`` ending at fraction
-        ``(i + 1) / n`` (else each moving tick adds ``tick_s / duration_s``). Returns the last
-        command; ``move_stalled`` says afterwards whether a gated move ran out of waiting short
-        of its goal (the robot knows: its arm did not get there)."""
+        ``(i + 1) / n`` (else each moving tick adds ``tick_s / duration_s``). ``far``:
+        ``(phase, distance_m)``, a tick that ends farther than ``distance_m`` from the goal runs
+        in that phase instead (a lowering that is transport until it nears the surface).
+        Returns the last command; ``move_stalled`` says afterwards whether a gated move ran out
+        of waiting short of its goal (the robot knows: its arm did not get there)."""
         start = self.hand.position_m.copy()
         goal = np.asarray(goal, float)
         sx, sy, sz = (float(v) for v in start)  # plain floats: this runs every physics step
@@ -133,6 +136,7 @@ class Episode:
         n = max(1, round(duration_s / self.tick_s))
         cmd = None
         budget = n if whole_ticks else round((duration_s + self.max_wait_s) / self.tick_s)
+        length = math.sqrt(dx * dx + dy * dy + dz * dz)
         self.move_stalled = False
         for i in range(budget):
             moving = cmd is None or cmd.stable or not gated
@@ -148,7 +152,10 @@ class Episode:
 
             if on_progress is not None:
                 on_progress(p0, p1)
-            cmd = self.step_tick(phase, at)
+            tick_phase = phase
+            if far is not None and (1.0 - min_jerk(p1)) * length > far[1]:
+                tick_phase = far[0]
+            cmd = self.step_tick(tick_phase, at)
             progress = p1
             if until is not None and until(cmd):
                 return cmd

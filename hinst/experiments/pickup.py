@@ -78,8 +78,16 @@ class PickupConfig:
     carry_s: float = 1.2  # minimum jerk: peak acceleration 5.77 d / T^2 = 1.0 m/s^2
     hold_s: float = 0.5
     place_s: float = 0.8
+    # the place's lowering is transport (Phase.CARRY: a negative change is a slip, answered by a
+    # firmer grip) until the palm is within touchdown_window_m of its set-down height; only
+    # there is the first negative change the touchdown. Starting down, the arm's acceleration
+    # takes load off the grip as a touchdown does (a thumb under an edge-grasped book), and 7 of
+    # 75 objects (seed 0) were let go 3.5-9.5 cm above the table. The lowering's minimum-jerk
+    # path decelerates over its last 4.85 cm, which loads the grip instead
+    touchdown_window_m: float = 0.04
     release_timeout_s: float = 1.5
     retreat_s: float = 0.4
+    edge_drop_m: float = 0.03  # the edge grasp's retreat first drops this far (see _open_and_rise)
     max_tries: int = 3
     turn_s: float = 0.4  # the wrist turns between grasps in this long
     push_speed_m_s: float = 0.2  # a flat object is pushed to the table's edge at this speed
@@ -491,13 +499,15 @@ class PickupEpisode(Episode):
             if goal is None:
                 m = self.wait(phase, dur, until=lambda m, ph=phase: self._watch(m, ph))
             elif phase is Phase.PLACE:
-                # lower until the touch reports touchdown (or the set-down height is reached)
+                # lower until the touch reports touchdown (or the set-down height is reached);
+                # transport until near the set-down height (``touchdown_window_m``)
                 m = self.move(
                     phase,
                     goal,
                     dur,
                     gated=False,
                     until=lambda m, ph=phase: self._watch(m, ph) or m.touchdown,
+                    far=(Phase.CARRY, c.touchdown_window_m),
                 )
             else:
                 m = self.move(
@@ -640,7 +650,19 @@ class PickupEpisode(Episode):
             self.world.push(self.obj, (c.push_force_n, 0.0, 0.0), steps)
 
     def _open_and_rise(self, grasp: Grasp) -> None:
+        """Let go and back off along the approach. The edge grasp's thumb lies under the
+        overhang, which rests on it once set down: the hand first drops ``edge_drop_m`` off it
+        in ``retreat_s`` (nothing is below, beyond the table's edge), then backs off. Backing
+        off at once dragged a notebook over the edge on the thumb's pad (seed 1); waiting as
+        long without the drop also spared it there."""
         c = self.config
+        if grasp.kind == "edge":
+            self.open_and_rise(Phase.RETREAT, (0.0, 0.0, -1.0), c.edge_drop_m, c.retreat_s)
+            back = self.hand.position_m + c.grasp.approach_height_m * np.asarray(
+                grasp.approach_direction
+            )
+            self.move(Phase.RETREAT, back, c.retreat_s, gated=False)
+            return
         self.open_and_rise(
             Phase.RETREAT, grasp.approach_direction, c.grasp.approach_height_m, c.retreat_s
         )
