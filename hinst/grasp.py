@@ -26,7 +26,8 @@ The grasp kinds, chosen by :func:`grasp_kind` (the documented rule):
   side, the thumb below.
 
 After a failed attempt the retry may choose a firmer kind (``firmer``: a pinch becomes a wrap
-if the whole row of fingers reaches the object, else it stays a pinch), as well as a higher grip.
+if the whole row of fingers reaches the object, else it stays a pinch; an edge grasp pushes the
+object as far over the edge as ``max_overhang_fraction`` allows), as well as a higher grip.
 
 A grasp gives two finger postures from inverse kinematics of the hand model: ``q_open`` with
 the fingertips outside the object by ``clearance_m`` and ``q_close``, the closed pinch (the
@@ -299,7 +300,9 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
       marker, takes every finger that reaches along it: two fingertips alone let it spin about
       the squeeze axis).
 
-    ``firmer`` (a retry after a failed attempt): a pinch or fingertip pinch becomes a wrap if
+    ``firmer`` (a retry after a failed attempt): the edge grasp pushes the object as far over
+    the edge as ``max_overhang_fraction`` allows (not just ``edge_overhang_m``), so the hand
+    holds it nearer its centre of mass; a pinch or fingertip pinch becomes a wrap if
     the index and ring fingers reach the object from above (:func:`_row_reaches_from_above`,
     the pinch's own test of which fingers take part) and it is no narrower than
     ``small_width_m``; otherwise the retry keeps the grasp and only grips harder."""
@@ -363,7 +366,7 @@ def half_extent_along_x(view: Located) -> float:
     return 0.5 * math.hypot(length * c, width * s)
 
 
-def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open) -> Grasp | None:
+def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open, firmer: bool = False) -> Grasp:
     """The flat object's edge grasp: a push towards the table's +x edge while too little of it
     overhangs, then a pinch of the overhang with the squeeze axis vertical (fingers above, the
     thumb below, the palm facing the table from beyond its edge)."""
@@ -376,6 +379,8 @@ def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open) -> Grasp | None:
     # a short object (a coiled cable) overhangs less, so its centre of mass stays on the table
     longest = c.max_overhang_fraction * 2 * half_x
     wanted = min(c.edge_overhang_m, longest - c.push_extra_m)
+    if firmer:  # a retry: as much of it over the edge as the rule allows, in the hand
+        wanted = longest - c.push_extra_m
     if overhang < wanted - 0.01:
         # the push: the palm upright and facing +x, its lower edge just above the table, flat
         # against the object's back (a rigid face does not ride over a thin object, as a
@@ -454,7 +459,7 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
         q_open, _ = _posture(
             round(span * 1000), round(c.tip_depth_m * 1000), round(c.finger_spread_m * 1000), False
         )
-        return _edge_grasp(view, c, q_open)
+        return _edge_grasp(view, c, q_open, firmer)
     length, width, height = view.extents_m
     x, y = view.position_world_m[0], view.position_world_m[1]
     squeeze_yaw = view.yaw_rad + math.pi / 2  # across the width (the narrow horizontal extent)

@@ -269,3 +269,21 @@ def test_a_wrap_from_the_side_closes_on_a_round_objects_far_half_and_pulls_into_
     carton = choose_grasp(view(0.07, 0.07, 0.12, shape="cup", flat_top=True), c)
     tips = forward_kinematics(HandGeometry(), np.array(carton.q_close))
     assert carton.kind == "wrap" and abs(tips[1, 0] - axis_x) < 0.002
+
+
+def test_an_edge_grasp_retry_pushes_more_of_a_long_object_over_the_edge():
+    # a 23.5 cm, 450 g hardback hung from a 4.5 cm overhang and slipped or dropped; the retry
+    # pushes it out as far as the rule allows (40 % of its length, less 1 cm)
+    from hinst.grasp import GraspConfig
+
+    c = GraspConfig()
+    overhang = 0.045
+    x = c.table_half_m + overhang - 0.235 / 2
+    book = view(0.235, 0.155, 0.025, shape="flat", xy=(x, 0.0))
+    first = choose_grasp(book, c)
+    assert first.kind == "edge" and first.push_to_m is None  # enough overhangs for a first try
+    retry = choose_grasp(book, c, firmer=True)
+    assert retry.kind == "edge" and retry.push_to_m is not None  # pushed further
+    # a short one (a coiled cable) already overhangs all the rule allows: the retry is the same
+    cable = view(0.084, 0.083, 0.018, shape="flat", xy=(c.table_half_m + 0.034 - 0.042, 0.0))
+    assert choose_grasp(cable, c, firmer=True) == choose_grasp(cable, c)

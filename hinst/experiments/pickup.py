@@ -395,6 +395,7 @@ class PickupEpisode(Episode):
         except LocateError:
             if getattr(self, "view", None) is None:
                 raise
+        self._firmer = firmer  # a push to the edge plans again with the same firmness
         return choose_grasp(self.view, self.config.grasp, firmer=firmer)
 
     # -- the tick (see hinst.experiments.episode) --------------------------------------------
@@ -465,7 +466,7 @@ class PickupEpisode(Episode):
             self.move(Phase.APPROACH, up, 0.4, gated=False)
             aside = self.hand.position_m + np.array([0.1, 0.2, 0.1])
             self.move(Phase.APPROACH, aside, 0.5, gated=False)
-            grasp = self._choose_grasp()
+            grasp = self._choose_grasp(firmer=self._firmer)
         if grasp.push_to_m is None:
             self._reapproach(grasp)
         return grasp
