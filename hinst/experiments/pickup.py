@@ -299,6 +299,7 @@ class PickupEpisode(Episode):
         self.target = self.obj
         self.watch = ObjectWatch(w, self.obj, self.spec.crush_force_n)
         self.view: Located | None = None
+        self._firmer = False  # the last grasp was planned as a retry's firmer one
         sensor_seed = int(rng.integers(2**31))
         self.sensor = TactileSensor(c.sensor, seed=sensor_seed)
         self.controller.reset()
