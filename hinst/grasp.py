@@ -378,9 +378,10 @@ def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open, firmer: bool = Fals
     spread_mm = round(c.finger_spread_m * 1000)
     # a short object (a coiled cable) overhangs less, so its centre of mass stays on the table
     longest = c.max_overhang_fraction * 2 * half_x
-    wanted = min(c.edge_overhang_m, longest - c.push_extra_m)
-    if firmer:  # a retry: as much of it over the edge as the rule allows, in the hand
-        wanted = longest - c.push_extra_m
+    # a retry (firmer): as much of it over the edge as the rule allows, in the hand
+    wanted = (
+        longest - c.push_extra_m if firmer else min(c.edge_overhang_m, longest - c.push_extra_m)
+    )
     if overhang < wanted - 0.01:
         # the push: the palm upright and facing +x, its lower edge just above the table, flat
         # against the object's back (a rigid face does not ride over a thin object, as a

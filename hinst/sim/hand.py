@@ -145,13 +145,14 @@ class SimHand:
         self.set_mount(self.position_m, self.orientation)
         self.q_target = [float(v) for v in q0]
         self.kp = 0.0
-        pattern = POSTURE_JOINT
-        self._posture = pattern
+        self._posture = POSTURE_JOINT
         # each finger's flexion joints (indices into the 16), and the matrix that maps their
         # error to the servo's (see apply_servo), refreshed from the joint readings every
         # self_motion_refresh_s
         c = self.config
-        self._flex = [[4 * f + j for j in range(4) if not pattern[4 * f + j]] for f in range(4)]
+        self._flex = [
+            [4 * f + j for j in range(4) if not POSTURE_JOINT[4 * f + j]] for f in range(4)
+        ]
         self._mix = [np.eye(len(ix)).tolist() for ix in self._flex]
         self._mixing = c.self_motion_gain != 1.0
         self._servo_steps = 0
