@@ -289,7 +289,9 @@ def from_the_side(view: Located, config: GraspConfig | None = None) -> bool:
 def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = False) -> str:
     """The rule, on what the camera saw:
 
-    * flat -> ``edge`` (push it to the table's edge, then pick the overhang);
+    * flat -> ``edge`` (push it to the table's edge, then pick the overhang); so is a lump too
+      wide to straddle from above but thin enough to pinch across its thickness
+      (:func:`_pinched_only_at_the_edge`);
     * cup-shaped and within the fingers' reach from the side (:func:`from_the_side`): a tall one
       (a bottle or a can: height >= ``tall_aspect`` x width) -> ``wrap`` from the side, the rest
       (a cup) -> ``pinch`` from the side (the paper's rule); a longer standing box is planned as
@@ -307,7 +309,7 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
     the pinch's own test of which fingers take part) and it is no narrower than
     ``small_width_m``; otherwise the retry keeps the grasp and only grips harder."""
     c = config or GraspConfig()
-    if view.shape_class == "flat":
+    if view.shape_class == "flat" or _pinched_only_at_the_edge(view, c):
         return "edge"
     length, width, height = view.extents_m
     if from_the_side(view, c):
@@ -321,6 +323,17 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
     if width < c.small_width_m and length < 2 * c.finger_spread_m:
         return "fingertip"
     return "pinch"
+
+
+def _pinched_only_at_the_edge(view: Located, c: GraspConfig) -> bool:
+    """A lump too wide for the fingers to straddle from above (its narrow horizontal extent more
+    than the widest fingertip-centre span less the two pads: 12.6 cm) but no thicker than
+    that: only the edge grasp, across its thickness, holds it (a cereal box fallen on its
+    broad face: 19 cm across, 6 cm thick). The reach rule (:mod:`hinst.reach`) counts the same
+    two ways of squeezing an object."""
+    span = c.max_open_span_m - 2 * TIP_RADIUS_M
+    _, width, height = view.extents_m
+    return view.shape_class == "lump" and width > span >= height
 
 
 def _lump_contact_height(view: Located, kind: str, c: GraspConfig) -> float:

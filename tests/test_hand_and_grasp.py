@@ -211,6 +211,10 @@ def test_a_flat_object_is_pushed_by_the_palm_and_keeps_its_centre_on_the_table(
         (view(0.077, 0.077, 0.091, shape="cup"), "pinch"),  # a paper cup, from the side
         (view(0.2, 0.2, 0.2, flat_top=False), "wrap"),  # a 20 cm ball
         (view(0.15, 0.075, 0.008, shape="flat"), "edge"),  # a phone
+        # a cereal box fallen on its broad face: too wide to straddle from above (19 cm), thin
+        # enough to pinch across its 6 cm at the table's edge; standing, it is wrapped
+        (view(0.28, 0.19, 0.063), "edge"),
+        (view(0.195, 0.062, 0.272, shape="cup"), "wrap"),
     ],
 )
 def test_the_grasp_kind_rule(seen, kind):

@@ -6,6 +6,7 @@ import math
 
 import pytest
 
+from hinst.controllers import make_controller
 from hinst.experiments.pickup import run_pickup
 from hinst.fixed_grip import FixedForceConfig, FixedForceController
 from hinst.objects import object_from_dict
@@ -168,7 +169,8 @@ class _OpensMidCarry(FixedForceController):
 def test_a_retry_waits_until_the_dropped_object_lies_still_before_it_plans(catalog):
     # the tennis ball falls from 10 cm and rolls; each look is recorded with the ball's true
     # speed at that moment: the retry is planned from a frame of a ball at rest, not from the
-    # first frame after the drop
+    # first frame after the drop (the ball is set rolling again as the hand has moved out of
+    # the camera's view, which takes a second: so the first look comes while it rolls)
     from hinst.experiments.pickup import PickupEpisode
 
     looks: list[tuple[int, float]] = []
@@ -179,12 +181,55 @@ def test_a_retry_waits_until_the_dropped_object_lies_still_before_it_plans(catal
             looks.append((getattr(self, "attempt", 0), math.hypot(vx, vy)))
             return super().locate()
 
+        def _out_of_view(self):
+            super()._out_of_view()
+            r = self.spec.extents_m[0] / 2
+            self.world.set_velocity(self.obj, (0.0, 0.3, 0.0), (-0.3 / r, 0.0, 0.0))
+
     ep = Recorded(catalog["tennis_ball"], _OpensMidCarry(FixedForceConfig(0.3)), seed=0)
     r = ep.run()
     assert len(r.tries) > 1
     retry_looks = [v for a, v in looks if a == 1]
-    assert retry_looks[0] > 0.005, looks  # just after the drop it still rolled
+    assert retry_looks[0] > 0.005, looks  # at the first look it still rolled
     assert retry_looks[-1] < 0.001, looks  # the grasp was planned once it lay still
+
+
+def test_a_retry_looks_past_the_hand_and_plans_from_where_the_object_now_lies():
+    # a 26 mm, 2 g ball (hinst objects --generate, seed 0: gen_015) squeezed out of the first
+    # fingertip pinch rolls 3 cm; the hand hovering over it hid it from the camera, and the
+    # retry was planned from the last view, 3 cm off (it closed on nothing). Each look is
+    # recorded with where the ball truly lies
+    from hinst.experiments.pickup import PickupEpisode
+    from hinst.perception import LocateError
+
+    spec = object_from_dict(
+        {
+            "name": "small_light_ball",
+            "shape": "sphere",
+            "size_m": [0.0129],
+            "mass_kg": 0.002,
+            "friction": 0.694,
+            "stiffness_n_per_m": 5283.0,
+        }
+    )
+    looks: list[tuple[int, float | None]] = []
+
+    class Recorded(PickupEpisode):
+        def locate(self):
+            truth = self.world.pose(self.obj)[0]
+            try:
+                seen = super().locate()
+            except LocateError:
+                looks.append((getattr(self, "attempt", 0), None))
+                raise
+            off = math.dist(seen.position_world_m[:2], truth[:2])
+            looks.append((getattr(self, "attempt", 0), off))
+            return seen
+
+    r = Recorded(spec, make_controller("hinst"), seed=0).run()
+    assert len(r.tries) > 1
+    retry_looks = [off for attempt, off in looks if attempt > 0]
+    assert retry_looks and all(off is not None and off < 0.01 for off in retry_looks), looks
 
 
 def _judged(spec, xy, moves):

@@ -102,6 +102,15 @@ class PickupConfig:
     look_interval_s: float = 0.2
     still_tolerance_m: float = 0.005
     max_look_s: float = 2.0
+    # ...with the hand first out of the camera's line of sight: up to look_clearance_m over the
+    # object's top (at least look_height_m above the table), then look_aside_m beyond where
+    # the camera last saw it, away from the camera (along +x), each in look_aside_s. Looking
+    # past the hand, a retry was planned from the last view of a ball the first attempt had
+    # knocked 3 cm away (the hand hid it)
+    look_aside_m: float = 0.25
+    look_height_m: float = 0.30
+    look_clearance_m: float = 0.25
+    look_aside_s: float = 0.5
     lost_distance_m: float = 0.06
     lost_ticks: int = 3
     min_lift_m: float = 0.02
@@ -353,8 +362,10 @@ class PickupEpisode(Episode):
                 break
             self.controller.retry()
             self.attempt += 1
+            self._out_of_view()
             self._look_until_still()
             grasp = self._choose_grasp(firmer=True)  # a firmer grasp kind may serve better
+            self._over(grasp)
             self._reapproach(grasp)
         return tries
 
@@ -368,6 +379,28 @@ class PickupEpisode(Episode):
         camera = RGBDCamera(position_m=c.camera_position_m, target_m=c.camera_target_m)
         frame = add_depth_noise(render(self.world, camera), c.depth_noise, self.rng)
         return locate_object(frame, self.obj, name=self.spec.name, top_quantile=c.top_quantile)
+
+    def _out_of_view(self) -> None:
+        """Move the hand out of the camera's line of sight to the object: straight up to
+        ``look_clearance_m`` over its top as last seen (so it passes over it), then beyond
+        where the camera last saw it, on the side away from the camera (``look_aside_m`` along
+        +x; the camera looks down from -x)."""
+        c = self.config
+        x, y = self.view.position_world_m[0], self.view.position_world_m[1]
+        z = max(c.look_height_m, self.view.extents_m[2] + c.look_clearance_m)
+        up = self.hand.position_m.copy()
+        up[2] = max(up[2], z)
+        self.move(Phase.APPROACH, up, c.look_aside_s, gated=False)
+        self.move(
+            Phase.APPROACH, np.array([x + c.look_aside_m, y, up[2]]), c.look_aside_s, gated=False
+        )
+
+    def _over(self, grasp: Grasp) -> None:
+        """From out of the camera's view, at the same height, over the start of ``grasp``'s
+        approach (so that :meth:`_reapproach` comes down to it, not across the object)."""
+        start = grasp.palm_backed_off(self.config.grasp.approach_height_m)
+        goal = np.array([start[0], start[1], max(self.hand.position_m[2], start[2])])
+        self.move(Phase.APPROACH, goal, self.config.look_aside_s, gated=False)
 
     def _look_until_still(self) -> None:
         """Frames ``look_interval_s`` apart (the hand keeps still, open) until two of them place
