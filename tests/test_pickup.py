@@ -232,6 +232,29 @@ def test_a_retry_looks_past_the_hand_and_plans_from_where_the_object_now_lies():
     assert retry_looks and all(off is not None and off < 0.01 for off in retry_looks), looks
 
 
+def test_the_hand_goes_over_a_tall_object_on_its_way_out_of_view():
+    # a 27 cm standing cereal box (data/new_objects) the first wrap did not lift (seed 3): moved
+    # straight aside at 30 cm, the hanging fingers knocked it onto its broad face; the hand
+    # rises over its top first, and every look before the retry sees it standing
+    from hinst.experiments.pickup import PickupEpisode
+    from hinst.objects import load_objects
+    from hinst.paths import NEW_OBJECTS
+
+    spec = {s.name: s for s in load_objects(NEW_OBJECTS)[0]}["cereal_box"]
+    heights: list[tuple[int, float]] = []
+
+    class Recorded(PickupEpisode):
+        def locate(self):
+            seen = super().locate()
+            heights.append((getattr(self, "attempt", 0), seen.extents_m[2]))
+            return seen
+
+    r = Recorded(spec, make_controller("hinst"), seed=3).run()
+    assert len(r.tries) > 1
+    retry_heights = [h for attempt, h in heights if attempt > 0]
+    assert retry_heights and min(retry_heights) > 0.25, heights
+
+
 def _judged(spec, xy, moves):
     """The judge's outcome with the object set down at ``xy`` (its set-down point), then after
     each of ``moves`` (position, orientation) in turn."""
