@@ -46,7 +46,13 @@ from functools import lru_cache
 import numpy as np
 
 from hinst.geometry import matrix_to_quaternion
-from hinst.hand_model import POSTURE_JOINT, TIP_RADIUS_M, HandGeometry, finger_ik
+from hinst.hand_model import (
+    POSTURE_JOINT,
+    TIP_RADIUS_M,
+    HandGeometry,
+    finger_ik,
+    forward_kinematics,
+)
 from hinst.perception import Located
 
 GRASP_KINDS = ("pinch", "fingertip", "wrap", "edge")
@@ -461,6 +467,21 @@ def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open, firmer: bool = Fals
     )
 
 
+def _centred_on_the_opening(q_open, z_mid: float, half_open_m: float) -> float:
+    """Where along the squeeze axis (hand z) the object's axis goes: the pinch centre
+    ``z_mid``, unless the thumb's open tip would then lie inside the object's outline (half as
+    wide as ``half_open_m`` above the contact, plus the tip's pad). The thumb opens less far
+    than the fingers (a 10 cm box from the side: the thumb's tip 58 mm from the centre, the
+    fingers' 87 mm, the box's side and a pad 63 mm), and it then lands on the face towards the
+    palm instead of round it; the object's axis goes midway between the open tips instead."""
+    tips = forward_kinematics(HandGeometry(), np.array(q_open))
+    thumb, fingers = tips[3, 2], tips[1, 2]
+    need = half_open_m + TIP_RADIUS_M
+    if z_mid - thumb < need < fingers - z_mid:
+        return float(0.5 * (thumb + fingers))
+    return z_mid
+
+
 def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool = False) -> Grasp:
     """Plan the grasp for the object the camera located (``view``), by :func:`grasp_kind`. A flat
     object's first grasp is the push to the table's edge (``push_to_m`` set); once it overhangs,
@@ -511,6 +532,7 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
     R, quat = hand_orientation(squeeze_yaw, side=side)
     # palm so that the pinch centre (hand frame (depth, 0, z_mid)) sits on the object's axis
     z_mid = _z_mid(2 * (half + TIP_RADIUS_M))
+    z_mid = _centred_on_the_opening(q_open, z_mid, half_open)
     centre_h = np.array([depth, 0.0, z_mid])
     target = np.array([x, y, z_contact])
     palm = target - R @ centre_h

@@ -291,3 +291,32 @@ def test_an_edge_grasp_retry_pushes_more_of_a_long_object_over_the_edge():
     # a short one (a coiled cable) already overhangs all the rule allows: the retry is the same
     cable = view(0.084, 0.083, 0.018, shape="flat", xy=(c.table_half_m + 0.034 - 0.042, 0.0))
     assert choose_grasp(cable, c, firmer=True) == choose_grasp(cable, c)
+
+
+@pytest.mark.parametrize(
+    "seen",
+    [
+        view(0.104, 0.102, 0.103, shape="cup"),  # a 10 cm paper box, from the side
+        view(0.07, 0.05, 0.04),  # a pinch from above
+        view(0.10, 0.10, 0.10, flat_top=False),  # a ball wrapped from above
+    ],
+)
+def test_the_open_hand_straddles_the_object(seen):
+    # the pre-shaped middle fingertip and thumb lie outside the object's outline across the
+    # squeeze axis (its half-width above the contact and a pad): the thumb opens less far
+    # than the fingers, and on a 10 cm box from the side it lay 5 mm inside it and landed on
+    # the face towards the palm
+    from hinst.geometry import matrix_from_quaternion
+    from hinst.grasp import TIP_RADIUS_M
+
+    g = choose_grasp(seen)
+    R = matrix_from_quaternion(g.palm_orientation_xyzw)
+    tips = (
+        np.array(g.palm_position_m) + forward_kinematics(HandGeometry(), np.array(g.q_open)) @ R.T
+    )
+    axis = R[:, 2]  # the squeeze axis in the world
+    centre = np.array([seen.position_world_m[0], seen.position_world_m[1], g.contact_height_m])
+    across = (tips - centre) @ axis
+    half = seen.extents_m[1] / 2 if seen.flat_top else seen.extents_m[2] / 2
+    middle, thumb = across[1], across[3]
+    assert middle > half + TIP_RADIUS_M and -thumb > half + TIP_RADIUS_M, (g.kind, across)
