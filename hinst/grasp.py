@@ -25,6 +25,10 @@ The grasp kinds, chosen by :func:`grasp_kind` (the documented rule):
   short (so its centre of mass stays on the table), then the hand pinches the overhang from the
   side, the thumb below.
 
+The hand is placed so that the pinch centre sits on the object's axis, or, where the thumb's
+open tip would then lie inside the object's outline (it opens less far than the fingers), so
+that the object's axis lies midway between the open tips (:func:`_centred_on_the_opening`).
+
 After a failed attempt the retry may choose a firmer kind (``firmer``: a pinch becomes a wrap
 if the whole row of fingers reaches the object, else it stays a pinch; an edge grasp pushes the
 object as far over the edge as ``max_overhang_fraction`` allows), as well as a higher grip.
@@ -530,7 +534,8 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
         qc if joins[k // 4] else qo for k, (qo, qc) in enumerate(zip(q_open, q_close, strict=True))
     )
     R, quat = hand_orientation(squeeze_yaw, side=side)
-    # palm so that the pinch centre (hand frame (depth, 0, z_mid)) sits on the object's axis
+    # palm so that the pinch centre (hand frame (depth, 0, z_mid)) sits on the object's axis,
+    # or the middle of the open hand if the thumb would open inside the object's outline
     z_mid = _z_mid(2 * (half + TIP_RADIUS_M))
     z_mid = _centred_on_the_opening(q_open, z_mid, half_open)
     centre_h = np.array([depth, 0.0, z_mid])
