@@ -233,9 +233,10 @@ def test_a_retry_looks_past_the_hand_and_plans_from_where_the_object_now_lies():
 
 
 def test_the_hand_goes_over_a_tall_object_on_its_way_out_of_view():
-    # a 27 cm standing cereal box (data/new_objects) the first wrap did not lift (seed 3): moved
-    # straight aside at 30 cm, the hanging fingers knocked it onto its broad face; the hand
-    # rises over its top first, and every look before the retry sees it standing
+    # a 27 cm standing cereal box (data/new_objects) the first wrap did not lift (seed 3): with
+    # the hand moved aside at 30 cm and brought back straight across to the new approach, the
+    # hanging fingers knocked it onto its broad face; the hand rises over its top first and
+    # comes back at that height, and every look before the retries sees it standing
     from hinst.experiments.pickup import PickupEpisode
     from hinst.objects import load_objects
     from hinst.paths import NEW_OBJECTS
