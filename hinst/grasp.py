@@ -109,6 +109,12 @@ class GraspConfig:
     push_extra_m: float = 0.01  # push this much further than the overhang needs (it slides back)
     max_overhang_fraction: float = 0.4  # never push more of its length than this over the edge
 
+    @property
+    def max_straddle_m(self) -> float:
+        """The widest object the open fingertips straddle: ``max_open_span_m`` less the two
+        pads (the planner's edge rule and the judge's reach rule, :mod:`hinst.reach`)."""
+        return self.max_open_span_m - 2 * TIP_RADIUS_M
+
 
 @dataclass(frozen=True)
 class Grasp:
@@ -341,9 +347,8 @@ def _pinched_only_at_the_edge(view: Located, c: GraspConfig) -> bool:
     that: only the edge grasp, across its thickness, holds it (a cereal box fallen on its
     broad face: 19 cm across, 6 cm thick). The reach rule (:mod:`hinst.reach`) counts the same
     two ways of squeezing an object."""
-    span = c.max_open_span_m - 2 * TIP_RADIUS_M
     _, width, height = view.extents_m
-    return view.shape_class == "lump" and width > span >= height
+    return view.shape_class == "lump" and width > c.max_straddle_m >= height
 
 
 def _lump_contact_height(view: Located, kind: str, c: GraspConfig) -> float:

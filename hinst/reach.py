@@ -7,7 +7,8 @@ object's spec, so it is the judge's, never the planner's (the planner sees only 
 * **too wide**: the object's thinnest full extent (the widest it must be squeezed across, by
   any grasp of the repertoire: across the width from above, across the thickness at the table's
   edge) is more than the hand opens to, the widest fingertip-centre span
-  (:attr:`hinst.grasp.GraspConfig.max_open_span_m`) less the two fingertip pads;
+  (:attr:`hinst.grasp.GraspConfig.max_open_span_m`) less the two fingertip pads
+  (:attr:`hinst.grasp.GraspConfig.max_straddle_m`);
 * **too heavy**: its weight is more than friction can hold between the thumb and the fingers at
   the hand's strongest squeeze, ``m g > 2 mu F``, with ``F`` the thumb's maximum normal force
   under the 0.5 N m joint bound (:attr:`HandReach.max_squeeze_n`).
@@ -18,7 +19,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from hinst.grasp import GraspConfig
-from hinst.hand_model import TIP_RADIUS_M
 from hinst.objects import ObjectSpec
 
 __all__ = ["HandReach", "out_of_reach"]
@@ -31,7 +31,7 @@ class HandReach:
     """The hand's limits the rule uses. ``max_squeeze_n``: the thumb's normal force at its
     0.5 N m joint bound in the pinch (8-10 N measured in the simulated hand; the lower end)."""
 
-    max_width_m: float = GraspConfig().max_open_span_m - 2 * TIP_RADIUS_M
+    max_width_m: float = GraspConfig().max_straddle_m
     max_squeeze_n: float = 8.0
 
 
