@@ -14,8 +14,11 @@ Outcome (decided from the simulation, never from the controller's belief):
 * ``not_lifted``: the grasp never became stable, or the object never rose 2 cm.
 * ``slipped``: it rose but slid out (or ended the hold less than 5 cm up) while lifting, holding
   or lowering.
-* ``dropped``: it was lost while being carried sideways.
-* ``toppled`` / ``not_released``: set down but fell over, or still in the hand after retreat.
+* ``dropped``: it was lost while being carried sideways, or set down more than 4 cm from the
+  set-down point (it moved in the hand, or was dragged on release).
+* ``toppled``: set down on another face (fell over, or was stood on its edge).
+* ``not_released``: still in the hand after the retreat: it presses on the hand, or its centre is
+  higher than it could rest on any face.
 * ``fell_off_table``: set down, then its centre lay below the table's top (it fell off the
   table, or hangs from its edge: an object picked at the edge is set down overhanging it).
 * success: none of these, and it rests on the table within 4 cm of the set-down point.
@@ -707,7 +710,13 @@ class PickupEpisode(Episode):
         or success."""
         c = self.config
         pos = self.world.pose(self.obj)[0]
-        if pos[2] > self.spec.extents_m[2] / 2 + 0.03:
+        # still in the hand: it presses on the hand after the retreat, or its centre is higher
+        # than it could rest on any face (a book set down standing on its edge is not "still in
+        # the hand" but toppled: its centre is 5 cm up, against a lying book's 1 cm)
+        pressed = any(
+            cp.normal_force_n > 0.0 for cp in self.world.contacts(self.obj, self.hand.body)
+        )
+        if pressed or pos[2] > max(self.spec.extents_m) / 2 + 0.03:
             return "not_released"
         if pos[2] < 0.0:  # its centre below the table's top
             return "fell_off_table"
