@@ -194,6 +194,23 @@ def test_a_retry_waits_until_the_dropped_object_lies_still_before_it_plans(catal
     assert retry_looks[-1] < 0.001, looks  # the grasp was planned once it lay still
 
 
+def test_no_retry_is_made_on_an_old_view_of_an_object_the_camera_no_longer_sees(catalog):
+    # a paperback lifted by its overhang pivoted on the table's edge and slid off as the hand
+    # backed away (data/new_objects, seed 9); the next look found nothing, and the retry was
+    # planned on the last view and closed on empty air. Here the ball is taken out of the
+    # camera's field once the hand is out of the way
+    from hinst.experiments.pickup import PickupEpisode
+
+    class Gone(PickupEpisode):
+        def _out_of_view(self):
+            super()._out_of_view()
+            self.world.set_pose(self.obj, (0.0, 5.0, 0.05))
+
+    r = Gone(catalog["tennis_ball"], _OpensMidCarry(FixedForceConfig(0.3)), seed=0).run()
+    assert len(r.tries) == 1, [t.outcome for t in r.tries]
+    assert r.failure == r.tries[0].outcome != "success"
+
+
 def test_a_retry_looks_past_the_hand_and_plans_from_where_the_object_now_lies():
     # a 26 mm, 2 g ball (hinst objects --generate, seed 0: gen_015) squeezed out of the first
     # fingertip pinch rolls 3 cm; the hand hovering over it hid it from the camera, and the

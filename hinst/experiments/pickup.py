@@ -27,7 +27,9 @@ Outcome (decided from the simulation, never from the controller's belief):
 more than 6 cm from where the hand carries it (its offset to the palm when the grasp was made);
 an object that slides a little and is caught again is still held. Hinst retries after a failure
 it perceives itself (unexpected no contact, or no stable grasp in time), up to ``max_tries``
-attempts; a crushed object or one off the table ends the episode.
+attempts; a crushed object or one off the table ends the episode, and so does a retry whose
+camera, with the hand moved out of its way, no longer sees the object on the table (no attempt
+is made on an old view).
 """
 
 from __future__ import annotations
@@ -367,7 +369,12 @@ class PickupEpisode(Episode):
             self.attempt += 1
             self._out_of_view()
             self._look_until_still()
-            grasp = self._choose_grasp(firmer=True)  # a firmer grasp kind may serve better
+            try:  # a firmer grasp kind may serve better
+                grasp = self._choose_grasp(firmer=True, last_view_if_hidden=False)
+            except LocateError:
+                # the hand is out of the camera's way and the object is not on the table in
+                # view (it fell off while the hand backed away): nothing to retry on
+                break
             self._over(grasp)
             self._reapproach(grasp)
         return tries
@@ -425,12 +432,13 @@ class PickupEpisode(Episode):
             if math.hypot(a[0] - b[0], a[1] - b[1]) <= c.still_tolerance_m:
                 return
 
-    def _choose_grasp(self, firmer: bool = False) -> Grasp:
-        """The grasp for what the camera sees now (the last view if the object is hidden)."""
+    def _choose_grasp(self, firmer: bool = False, last_view_if_hidden: bool = True) -> Grasp:
+        """The grasp for what the camera sees now; if the object is hidden, the grasp for the
+        last view (``last_view_if_hidden``, when there is one) or :class:`LocateError`."""
         try:
             self.view = self.locate()
         except LocateError:
-            if getattr(self, "view", None) is None:
+            if not last_view_if_hidden or getattr(self, "view", None) is None:
                 raise
         self._firmer = firmer  # a push to the edge plans again with the same firmness
         return choose_grasp(self.view, self.config.grasp, firmer=firmer)
