@@ -133,6 +133,8 @@ class Grasp:
     perceived_extents_m: tuple[float, float, float] = (0.0, 0.0, 0.0)  # length, width, height
     side: bool = False  # palm vertical (from the side) rather than palm down
     push_to_m: tuple[float, float] | None = None  # edge grasp: where the push takes the object
+    # the fingers' open end as the hand lets go (None: ``q_open``); see ``choose_grasp``
+    q_release: tuple[float, ...] | None = None
 
     def palm_backed_off(self, distance_m: float) -> np.ndarray:
         """The palm ``distance_m`` back along the approach direction (start of the approach)."""
@@ -526,6 +528,15 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
     hooked = not side and kind != "wrap" and height - z_contact > c.hook_above_contact_m
     q_open, _ = _posture(round(open_span * 1000), depth_mm, spread_mm, hooked)
     q_close, err = _posture(max(round(c.closed_span_m * 1000), 0), depth_mm, spread_mm, False)
+    q_release = None
+    if far_side:
+        # letting go, the tips open outwards beyond the object's far side (a pad beyond it),
+        # away from it: opening straight back to the pre-shape, the thumb behind the far half
+        # drew a wrapped bottle after it, and the hand backing off dragged it away
+        release_depth_m = depth + half + TIP_RADIUS_M
+        q_release, _ = _posture(
+            round(c.max_open_span_m * 1000), round(release_depth_m * 1000), spread_mm, False
+        )
     if kind == "fingertip":
         joins = (False, True, False, True)
     elif kind == "wrap":
@@ -561,4 +572,5 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
         kind=kind,
         perceived_extents_m=(float(length), float(width), float(height)),
         side=side,
+        q_release=q_release,
     )

@@ -275,6 +275,26 @@ def test_a_wrap_from_the_side_closes_on_a_round_objects_far_half_and_pulls_into_
     assert carton.kind == "wrap" and abs(tips[1, 0] - axis_x) < 0.002
 
 
+def test_letting_go_of_a_round_objects_far_half_the_tips_open_beyond_it():
+    # opening straight back to the pre-shape, the thumb behind a wrapped bottle's far half drew
+    # it along, and the hand backing off dragged it 9 cm (catalog medicine_bottle_large, seed
+    # 0). Letting go, every tip's centre opens beyond the far side (aimed a pad beyond it; the
+    # fingers reach 5 mm beyond at this span) and wider than the pre-shape; a box's wrap and a
+    # pinch let go to their pre-shape
+    from hinst.grasp import PALM_FACE_X_M, GraspConfig
+
+    c = GraspConfig()
+    bottle = choose_grasp(view(0.07, 0.07, 0.12, shape="cup", flat_top=True, round_=True), c)
+    far_side_x = PALM_FACE_X_M + c.wrap_gap_m + 0.07
+    tips = forward_kinematics(HandGeometry(), np.array(bottle.q_release))
+    assert (tips[:, 0] > far_side_x).all(), tips
+    open_tips = forward_kinematics(HandGeometry(), np.array(bottle.q_open))
+    assert tips[1, 2] - tips[3, 2] > open_tips[1, 2] - open_tips[3, 2]
+    carton = choose_grasp(view(0.07, 0.07, 0.12, shape="cup", flat_top=True), c)
+    pinch = choose_grasp(view(0.06, 0.04, 0.05), c)
+    assert carton.q_release is None and pinch.q_release is None
+
+
 def test_an_edge_grasp_retry_pushes_more_of_a_long_object_over_the_edge():
     # a 23.5 cm, 450 g hardback hung from a 4.5 cm overhang and slipped or dropped; the retry
     # pushes it out as far as the rule allows (40 % of its length, less 1 cm)

@@ -194,6 +194,15 @@ def test_a_retry_waits_until_the_dropped_object_lies_still_before_it_plans(catal
     assert retry_looks[-1] < 0.001, looks  # the grasp was planned once it lay still
 
 
+def test_the_hand_lets_go_of_a_bottle_it_wrapped_from_the_side(catalog):
+    # the thumb lay behind the bottle's far half; opening straight back to the pre-shape it
+    # drew the bottle after it, and the hand backing off dragged it 9 cm (seed 0): judged
+    # not released. Where the bottle stands once the hand has gone is the judge's
+    r, _ = run_pickup(catalog["medicine_bottle_large"], make_controller("hinst"), seed=0)
+    assert r.tries[0].grasp["type"] == "wrap" and r.tries[0].grasp["from_side"]
+    assert r.success, r.failure
+
+
 def test_no_retry_is_made_on_an_old_view_of_an_object_the_camera_no_longer_sees(catalog):
     # a paperback lifted by its overhang pivoted on the table's edge and slid off as the hand
     # backed away (data/new_objects, seed 9); the next look found nothing, and the retry was

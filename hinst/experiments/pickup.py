@@ -314,6 +314,7 @@ class PickupEpisode(Episode):
         self.watch = ObjectWatch(w, self.obj, self.spec.crush_force_n)
         self.view: Located | None = None
         self._firmer = False  # the last grasp was planned as a retry's firmer one
+        self._let_go_of: Grasp | None = None  # the grasp the hand is letting go of
         sensor_seed = int(rng.integers(2**31))
         self.sensor = TactileSensor(c.sensor, seed=sensor_seed)
         self.controller.reset()
@@ -450,7 +451,9 @@ class PickupEpisode(Episode):
     def finger_targets(self, closure: float) -> list[float]:
         if self._grasp is None:  # parked between tasks: the open fingers stay open
             return list(self._parked_q)
-        qo, qc = self._grasp.q_open, self._grasp.q_close
+        g = self._grasp
+        letting_go = g is self._let_go_of and g.q_release is not None
+        qo, qc = (g.q_release if letting_go else g.q_open), g.q_close
         return [a + closure * (b - a) for a, b in zip(qo, qc, strict=True)]
 
     def after_tick(self, phase, fingers, pressure_v, interface_v, cmd: GripCommand) -> None:
@@ -652,6 +655,7 @@ class PickupEpisode(Episode):
                 outcome = "slipped"
             return self._record(outcome, self._perceived, self._lost_in)
         # release with the controller's own rule, judge where it was set down, then retreat
+        self._let_go_of = grasp
         self.wait(Phase.RELEASE, c.release_timeout_s, until=lambda m: m.released)
         placed = np.array(self.world.pose(self.obj)[0])
         self._open_and_rise(grasp)
@@ -702,6 +706,7 @@ class PickupEpisode(Episode):
         off at once dragged a notebook over the edge on the thumb's pad (seed 1); waiting as
         long without the drop also spared it there."""
         c = self.config
+        self._let_go_of = grasp
         if grasp.kind == "edge":
             self.open_and_rise(Phase.RETREAT, (0.0, 0.0, -1.0), c.edge_drop_m, c.retreat_s)
             back = self.hand.position_m + c.grasp.approach_height_m * np.asarray(
