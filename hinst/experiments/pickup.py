@@ -297,6 +297,7 @@ class PickupEpisode(Episode):
         self._video_path = video
         self._video_every = video_every_ticks
         self.video = None
+        self._let_go_of: Grasp | None = None  # the grasp the hand is letting go of
 
     # -- the episode -------------------------------------------------------------------------
     def run(self) -> PickupResult:
@@ -314,7 +315,6 @@ class PickupEpisode(Episode):
         self.watch = ObjectWatch(w, self.obj, self.spec.crush_force_n)
         self.view: Located | None = None
         self._firmer = False  # the last grasp was planned as a retry's firmer one
-        self._let_go_of: Grasp | None = None  # the grasp the hand is letting go of
         sensor_seed = int(rng.integers(2**31))
         self.sensor = TactileSensor(c.sensor, seed=sensor_seed)
         self.controller.reset()
