@@ -314,7 +314,6 @@ class PickupEpisode(Episode):
         self.target = self.obj
         self.watch = ObjectWatch(w, self.obj, self.spec.crush_force_n)
         self.view: Located | None = None
-        self._firmer = False  # the last grasp was planned as a retry's firmer one
         sensor_seed = int(rng.integers(2**31))
         self.sensor = TactileSensor(c.sensor, seed=sensor_seed)
         self.controller.reset()
@@ -441,7 +440,6 @@ class PickupEpisode(Episode):
         except LocateError:
             if not last_view_if_hidden or getattr(self, "view", None) is None:
                 raise
-        self._firmer = firmer  # a push to the edge plans again with the same firmness
         return choose_grasp(self.view, self.config.grasp, firmer=firmer)
 
     # -- the tick (see hinst.experiments.episode) --------------------------------------------
@@ -514,7 +512,7 @@ class PickupEpisode(Episode):
             self.move(Phase.APPROACH, up, 0.4, gated=False)
             aside = self.hand.position_m + np.array([0.1, 0.2, 0.1])
             self.move(Phase.APPROACH, aside, 0.5, gated=False)
-            grasp = self._choose_grasp(firmer=self._firmer)
+            grasp = self._choose_grasp(firmer=self.attempt > 0)  # a retry's: firmer
         if grasp.push_to_m is None:
             self._reapproach(grasp)
         return grasp
