@@ -31,6 +31,10 @@ rows:
     what: objects outside the hand's reach (rule of hinst/reach.py)
     paper: (not in the paper)
     notebook: "03"
+  - key: hinst_not_always
+    what: catalog objects within reach Hinst did not pick in every trial, and how those trials ended
+    paper: (not in the paper)
+    notebook: "03"
   - key: romano_success
     what: Romano et al. 2011 style peer
     paper: (not in the paper)
@@ -57,6 +61,10 @@ rows:
     notebook: "04"
   - key: generated
     what: random new objects within reach, Hinst vs fixed
+    paper: (not in the paper)
+    notebook: "04"
+  - key: generated_not_always
+    what: random new objects within reach Hinst did not pick in every trial, and how those trials ended
     paper: (not in the paper)
     notebook: "04"
   - key: tongs_runs
@@ -93,6 +101,10 @@ rows:
     notebook: "08"
   - key: new_objects
     what: held-out objects of my own (data/new_objects), within reach, Hinst vs fixed
+    paper: (not in the paper)
+    notebook: "04"
+  - key: new_objects_not_always
+    what: held-out objects within reach Hinst did not pick in every trial, and how those trials ended
     paper: (not in the paper)
     notebook: "04"
   - key: disturb

@@ -135,3 +135,27 @@ def test_a_push_failure_is_told_apart_as_lost_in_the_carry_or_set_down_elsewhere
         "crushed",
         "not_lifted",
     ]
+
+
+def test_the_objects_not_always_picked_are_named_with_how_their_trials_ended():
+    from hinst.experiments.headlines import not_always_picked
+
+    rows = [
+        # object, controller, success, failure, out of reach
+        ("pen", "hinst", False, "not_lifted", ""),
+        ("pen", "hinst", False, "not_lifted", ""),
+        ("soap", "hinst", True, None, ""),
+        ("soap", "hinst", False, "toppled", ""),
+        ("can", "hinst", True, None, ""),  # picked every time: left out
+        ("can", "fixed", False, "slipped", ""),  # another controller: left out
+        ("balloon", "hinst", False, "not_lifted", "too wide"),  # out of reach: left out
+    ]
+    table = pd.DataFrame(
+        rows, columns=["object", "controller", "success", "failure", "out_of_reach"]
+    )
+    got = not_always_picked(table)
+    assert [r["object"] for r in got["value"]] == ["pen", "soap"]  # the fewest picked first
+    assert got["value"][0]["failures"] == {"not_lifted": 2}
+    assert got["text"] == "pen 0 of 2 (not_lifted 2); soap 1 of 2 (toppled 1)"
+    everything = table[table.object == "can"]
+    assert not_always_picked(everything)["text"].startswith("none")

@@ -110,6 +110,35 @@ def calibration_values(result) -> dict:
     }
 
 
+def not_always_picked(table: pd.DataFrame, controller: str = "hinst") -> dict:
+    """The objects within the hand's reach ``controller`` did not pick in every trial, the
+    fewest picked first: each with its successes, its trials and how the others ended (the most
+    frequent first)."""
+    t = within_reach(table)
+    t = t[t.controller == controller]
+    rows = []
+    for name, g in t.groupby("object", sort=True):
+        picked, n = int(g.success.sum()), len(g)
+        if picked < n:
+            ends = g.failure.dropna().value_counts()
+            rows.append(
+                {
+                    "object": str(name),
+                    "picked": picked,
+                    "trials": n,
+                    "failures": {str(k): int(v) for k, v in ends.items()},
+                }
+            )
+    rows.sort(key=lambda r: (r["picked"] / r["trials"], r["object"]))
+    text = "; ".join(
+        f"{r['object']} {r['picked']} of {r['trials']} ("
+        + ", ".join(f"{k} {v}" for k, v in r["failures"].items())
+        + ")"
+        for r in rows
+    )
+    return {"value": rows, "text": text or "none: every object within reach, every trial"}
+
+
 # -- 03 ---------------------------------------------------------------------------------------
 def pickup_values(table: pd.DataFrame) -> dict:
     """Fig. 4A: Hinst and fixed over the objects within the hand's reach, time, grasp types and
@@ -152,6 +181,7 @@ def pickup_values(table: pd.DataFrame) -> dict:
     }
     for key in ("hinst_success", "fixed_success"):
         out[key]["text"] += f", {n_obj} objects within reach"
+    out["hinst_not_always"] = not_always_picked(table)
     return out
 
 
@@ -203,6 +233,8 @@ def comparison_values(
                 or "none"
             ),
         },
+        "new_objects_not_always": not_always_picked(new_objects),
+        "generated_not_always": not_always_picked(generated),
         "disturb": {
             "value": {
                 "hinst": _rate_of(within_reach(disturb), "hinst"),
