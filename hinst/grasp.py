@@ -38,7 +38,10 @@ the fingertips outside the object by ``clearance_m`` and ``q_close``, the closed
 fingertips meeting on the squeeze axis), the same for every object of a kind. The grip controller
 drives the joints towards ``q_close``; the object stops them, and the joint torque is then
 ``kp * (q_close - q)`` (up to the hand's torque limit): the same target angles for every object,
-with the grip force set by ``kp`` (paper, "Control and Retry Strategy").
+with the grip force set by ``kp`` (paper, "Control and Retry Strategy"). Letting go, the
+fingers open back to ``q_open``, except a wrap round a round object's far half: its fingertips
+open beyond the object's far side, ``q_release`` (opening back to the pre-shape, the thumb
+behind the far half drew the object after it).
 """
 
 from __future__ import annotations
