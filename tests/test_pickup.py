@@ -282,10 +282,10 @@ def test_the_hand_goes_over_a_tall_object_on_its_way_out_of_view():
     assert retry_heights and min(retry_heights) > 0.25, heights
 
 
-def _judged(spec, xy, moves, settle_steps=0):
+def _judged(spec, xy, moves, settle_steps=0, hand_m=(1.0, 1.0, 0.5)):
     """The judge's outcome with the object set down at ``xy`` (its set-down point), then after
-    each of ``moves`` (position, orientation) in turn, each followed by ``settle_steps`` physics
-    steps. A fixed box 1 m away stands in for the retreated hand."""
+    each of ``moves`` (position, orientation) in turn; each judgement after ``settle_steps``
+    physics steps. A fixed 4 cm box centred at ``hand_m`` stands in for the retreated hand."""
     from types import SimpleNamespace
 
     import numpy as np
@@ -296,12 +296,13 @@ def _judged(spec, xy, moves, settle_steps=0):
 
     with World() as w:
         body = build_object(w, spec, xy, 0.0)
-        hand = SimpleNamespace(body=w.add_box((0.02, 0.02, 0.02), (1.0, 1.0, 0.5)))
+        hand = SimpleNamespace(body=w.add_box((0.02, 0.02, 0.02), hand_m))
         ep = SimpleNamespace(world=w, obj=body, spec=spec, config=PickupConfig(), hand=hand)
         placed = np.array(w.pose(body)[0])
-        outcomes = [PickupEpisode._judge_placement(ep, placed, placed)]
-        for position, orientation in moves:
-            w.set_pose(body, position, orientation)
+        outcomes = []
+        for pose in [None, *moves]:
+            if pose is not None:
+                w.set_pose(body, *pose)
             for _ in range(settle_steps):
                 w.step()
             outcomes.append(PickupEpisode._judge_placement(ep, placed, placed))
@@ -311,14 +312,7 @@ def _judged(spec, xy, moves, settle_steps=0):
 def test_a_book_set_down_on_its_edge_is_toppled_and_one_pressed_by_the_hand_not_released():
     # a paperback (17.8 x 10.8 x 2 cm) knocked onto its long edge by a failed attempt and then
     # set down so was judged "not_released" (its centre 5 cm up, more than its lying 1 cm + 3)
-    from types import SimpleNamespace
-
-    import numpy as np
-
-    from hinst.experiments.pickup import PickupConfig, PickupEpisode
     from hinst.objects import ObjectSpec
-    from hinst.sim.bodies import build_object
-    from hinst.sim.world import World
 
     book = ObjectSpec("book", "box", (0.178, 0.108, 0.02), mass_kg=0.25, friction=0.5)
     on_its_edge = (0.7071, 0.0, 0.0, 0.7071)  # about x: its 10.8 cm side upright
@@ -326,17 +320,10 @@ def test_a_book_set_down_on_its_edge_is_toppled_and_one_pressed_by_the_hand_not_
         "success",
         "toppled",
     ]
-    # lying as it was set down, but a fixed body (the hand, as it were) presses 1 mm into it
-    with World() as w:
-        body = build_object(w, book, (0.0, 0.0), 0.0)
-        on_top = w.add_box((0.02, 0.02, 0.02), (0.0, 0.0, 0.039))
-        for _ in range(60):
-            w.step()
-        ep = SimpleNamespace(
-            world=w, obj=body, spec=book, config=PickupConfig(), hand=SimpleNamespace(body=on_top)
-        )
-        placed = np.array(w.pose(body)[0])
-        assert PickupEpisode._judge_placement(ep, placed, placed) == "not_released"
+    # lying where it was set down, but the hand (a fixed box) presses 1 mm into it
+    assert _judged(book, (0.0, 0.0), [], settle_steps=60, hand_m=(0.0, 0.0, 0.039)) == [
+        "not_released"
+    ]
 
 
 def test_an_object_that_fell_off_the_table_is_judged_so_not_toppled(catalog):
