@@ -326,6 +326,31 @@ def test_a_book_set_down_on_its_edge_is_toppled_and_one_pressed_by_the_hand_not_
     ]
 
 
+def test_a_held_object_must_be_clear_of_the_table():
+    # a notebook pinched at its edge and tilted in the hand rose 6 cm at its centre with its
+    # far end on the table, bearing a third of its weight, and was carried so (catalog, seed
+    # 9); the hold now counts only an object the table no longer bears on
+    from types import SimpleNamespace
+
+    from hinst.experiments.pickup import PickupEpisode
+    from hinst.objects import ObjectSpec
+    from hinst.sim.bodies import build_object
+    from hinst.sim.world import World
+
+    book = ObjectSpec("book", "box", (0.21, 0.148, 0.01), mass_kg=0.16, friction=0.5)
+    with World() as w:
+        body = build_object(w, book, (0.0, 0.0), 0.0)
+        ep = SimpleNamespace(world=w, obj=body)
+        tilted = (0.0, -0.2588, 0.0, 0.9659)  # 30 degrees about y: one end down
+        w.set_pose(body, (0.0, 0.0, 0.052), tilted)  # its lower end just on the table
+        for _ in range(3):
+            w.step()
+        assert PickupEpisode._touches_the_table(ep)
+        w.set_pose(body, (0.0, 0.0, 0.2), tilted)  # lifted clear
+        w.step()
+        assert not PickupEpisode._touches_the_table(ep)
+
+
 def test_an_object_that_fell_off_the_table_is_judged_so_not_toppled(catalog):
     # an object picked at the table's edge is set down overhanging it; one that then fell off
     # (a phone, lying 16 cm below the table's top) was judged "toppled" by its tilt

@@ -12,8 +12,8 @@ Outcome (decided from the simulation, never from the controller's belief):
   force ``F`` is the sum of the hand's normal forces on the object (mean over a 20 ms tick); in
   the opposed grasp (fingers against thumb) the squeeze pressing the two sides together is F / 2.
 * ``not_lifted``: the grasp never became stable, or the object never rose 2 cm.
-* ``slipped``: it rose but slid out (or ended the hold less than 5 cm up) while lifting, holding
-  or lowering.
+* ``slipped``: it rose but slid out (or ended the hold less than 5 cm up, or touching the
+  table) while lifting, holding or lowering.
 * ``dropped``: it was lost while being carried sideways, or set down more than 4 cm from the
   set-down point (it moved in the hand, or was dragged on release).
 * ``toppled``: set down on another face (fell over, or was stood on its edge).
@@ -476,6 +476,11 @@ class PickupEpisode(Episode):
             self.step_tick(Phase.APPROACH)
 
     # -- one attempt -------------------------------------------------------------------------
+    def _touches_the_table(self) -> bool:
+        """The judge's: the table bears on the object (after the last physics step)."""
+        table = self.world.table
+        return any(cp.normal_force_n > 0.0 for cp in self.world.contacts(self.obj, table))
+
     def _object_off_table(self) -> bool:
         return self.world.pose(self.obj)[0][2] < -0.02
 
@@ -569,7 +574,9 @@ class PickupEpisode(Episode):
                     return True
             if phase is Phase.HOLD and self._lost_in is None:
                 rise = self.world.pose(self.obj)[0][2] - self.watch.z_start_m
-                if rise < c.held_lift_m:
+                # held means clear of the table: a book pinched at its edge and tilted in the
+                # hand can rise 5 cm at its centre with its far end still on the table
+                if rise < c.held_lift_m or self._touches_the_table():
                     self._lost_in = "hold"
                 else:
                     hand = self.hand
