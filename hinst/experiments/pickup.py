@@ -478,8 +478,7 @@ class PickupEpisode(Episode):
     # -- one attempt -------------------------------------------------------------------------
     def _touches_the_table(self) -> bool:
         """The judge's: the table bears on the object (after the last physics step)."""
-        table = self.world.table
-        return any(cp.normal_force_n > 0.0 for cp in self.world.contacts(self.obj, table))
+        return self.world.bears_on(self.obj, self.world.table)
 
     def _object_off_table(self) -> bool:
         return self.world.pose(self.obj)[0][2] < -0.02
@@ -731,9 +730,7 @@ class PickupEpisode(Episode):
         # still in the hand: it presses on the hand after the retreat, or its centre is higher
         # than it could rest on any face (a book set down standing on its edge is not "still in
         # the hand" but toppled: its centre is 5 cm up, against a lying book's 1 cm)
-        pressed = any(
-            cp.normal_force_n > 0.0 for cp in self.world.contacts(self.obj, self.hand.body)
-        )
+        pressed = self.world.bears_on(self.obj, self.hand.body)
         if pressed or pos[2] > max(self.spec.extents_m) / 2 + 0.03:
             return "not_released"
         if pos[2] < 0.0:  # its centre below the table's top

@@ -192,6 +192,11 @@ class World:
             kwargs["linkIndexA"] = link_a
         return [ContactPoint._make(cp) for cp in p.getContactPoints(**kwargs)]
 
+    def bears_on(self, body_a: int, body_b: int) -> bool:
+        """Whether ``body_b`` presses on ``body_a`` (a contact with a normal force) after the
+        last physics step."""
+        return any(cp.normal_force_n > 0.0 for cp in self.contacts(body_a, body_b))
+
     def pose(self, body: int) -> tuple[tuple[float, ...], tuple[float, ...]]:
         return p.getBasePositionAndOrientation(body, physicsClientId=self.client)
 
