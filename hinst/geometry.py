@@ -67,6 +67,12 @@ def rot_y(angle_rad: float) -> np.ndarray:
     return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
 
+def pivoted(point, centre, axis, angle_rad: float) -> np.ndarray:
+    """``point`` turned by ``angle_rad`` about the ``axis`` through ``centre``."""
+    centre = np.asarray(centre, float)
+    return centre + axis_angle_matrix(axis, angle_rad) @ (np.asarray(point, float) - centre)
+
+
 def rotvec_to_matrix(rotvec: Sequence[float] | np.ndarray) -> np.ndarray:
     """Rodrigues' formula (axis * angle, radians) -> 3x3 rotation matrix."""
     r = np.asarray(rotvec, dtype=float).reshape(3)

@@ -138,6 +138,10 @@ class Grasp:
     push_to_m: tuple[float, float] | None = None  # edge grasp: where the push takes the object
     # the fingers' open end as the hand lets go (None: ``q_open``); see ``choose_grasp``
     q_release: tuple[float, ...] | None = None
+    # edge grasp: the object's far edge (perceived) where it rests on the table, which the hand
+    # tips it up about (None: not an edge grasp's pinch)
+    pivot_m: tuple[float, float, float] | None = None
+    hang_m: float = 0.0  # how far the object reaches beyond the pinch (perceived)
 
     def palm_backed_off(self, distance_m: float) -> np.ndarray:
         """The palm ``distance_m`` back along the approach direction (start of the approach)."""
@@ -478,6 +482,8 @@ def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open, firmer: bool = Fals
         kind="edge",
         perceived_extents_m=tuple(float(v) for v in view.extents_m),
         side=True,
+        pivot_m=(float(x - half_x), float(y), 0.0),
+        hang_m=float(target[0] - (x - half_x)),
     )
 
 

@@ -404,7 +404,7 @@ def test_a_lowering_is_transport_until_it_nears_its_goal():
             self.hand = SimpleNamespace(position_m=np.array([0.0, 0.0, 0.10]))
             self.seen: list[tuple[Phase, float]] = []
 
-        def step_tick(self, phase, mount_at=None):
+        def step_tick(self, phase, mount_at=None, orient_at=None):
             self.hand.position_m = np.array(mount_at(1.0))
             self.seen.append((phase, float(self.hand.position_m[2])))
             return GripCommand(0.1, 1.0, GraspState.STABLE, stable=True)
@@ -442,3 +442,79 @@ def test_an_edge_grasped_book_is_let_go_at_the_table_and_not_dragged_off(catalog
     assert heights and heights[0] < 0.02, heights
     r = run_pickup(catalog["notebook"], make_controller("hinst"), seed=1)[0]
     assert r.tries[-1].grasp["type"] == "edge" and r.success, r.failure
+
+
+def test_a_pivot_turns_the_hand_about_an_axis_through_a_point():
+    # Episode.move(pivot=(centre, axis, angle)): the hand's position and orientation turn
+    # together (a rigid turn of whatever it holds), its distance to the centre unchanged
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from hinst.experiments.episode import Episode
+    from hinst.geometry import matrix_from_quaternion, pivoted
+    from hinst.instinct import GraspState, GripCommand, Phase
+
+    class Recorded(Episode):
+        def __init__(self):
+            self.hand = SimpleNamespace(
+                position_m=np.array([0.55, 0.0, 0.0]), orientation=(0.0, 0.0, 0.0, 1.0)
+            )
+            self.seen: list[tuple[np.ndarray, tuple]] = []
+
+        def step_tick(self, phase, mount_at=None, orient_at=None):
+            self.hand.position_m = np.array(mount_at(1.0))
+            self.hand.orientation = orient_at(1.0)
+            self.seen.append((self.hand.position_m, self.hand.orientation))
+            return GripCommand(0.1, 1.0, GraspState.STABLE, stable=True)
+
+    centre, axis = np.array([0.35, 0.0, 0.0]), (0.0, -1.0, 0.0)
+    ep = Recorded()
+    goal = pivoted(ep.hand.position_m, centre, axis, math.pi / 2)
+    ep.move(Phase.LIFT, goal, 1.0, gated=False, pivot=(centre, axis, math.pi / 2))
+    assert np.allclose(goal, [0.35, 0.0, 0.20])  # +x rises about -y
+    assert np.allclose(ep.hand.position_m, goal)
+    assert all(abs(np.linalg.norm(p - centre) - 0.20) < 1e-9 for p, _ in ep.seen)
+    R = matrix_from_quaternion(ep.hand.orientation)
+    assert np.allclose(R @ [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], atol=1e-9)  # turned with it
+
+
+def test_only_an_edge_grasp_of_an_object_reaching_beyond_the_lift_is_tipped_up():
+    # the rule: the edge grasp's object is tipped up if it reaches further beyond the pinch
+    # than the lift's height (else it clears the table however it swings in the pinch)
+    from types import SimpleNamespace
+
+    from hinst.experiments.pickup import PickupConfig, PickupEpisode
+
+    c = PickupConfig()
+    ep = SimpleNamespace(config=c)
+    book = SimpleNamespace(pivot_m=(0.26, 0.0, 0.0), hang_m=0.21)
+    coil = SimpleNamespace(pivot_m=(0.40, 0.0, 0.0), hang_m=0.07)
+    pinch = SimpleNamespace(pivot_m=None, hang_m=0.0)
+    assert PickupEpisode._tips_up(ep, book)
+    assert not PickupEpisode._tips_up(ep, coil)
+    assert not PickupEpisode._tips_up(ep, pinch)
+    flat = SimpleNamespace(config=PickupConfig(tip_up_rad=0.0))
+    assert not PickupEpisode._tips_up(flat, book)
+
+
+def test_an_edge_grasped_book_is_tipped_up_to_hang_clear_and_set_down_lying(catalog):
+    # lifted level by its edge the notebook swung down about the pinch and was lost (seed 0:
+    # 50 degrees, its far end on the table); tipped up about its far edge it hangs from the
+    # pinch clear of the table through the hold, and is set down lying where it was meant to
+    from hinst.experiments.pickup import PickupEpisode
+    from hinst.instinct import Phase
+
+    held: list[tuple[float, bool]] = []
+
+    class Recorded(PickupEpisode):
+        def after_tick(self, phase, fingers, pv, iv, cmd):
+            super().after_tick(phase, fingers, pv, iv, cmd)
+            if phase is Phase.HOLD:
+                x_axis_z = abs(float(self.world.rotation(self.obj)[2, 0]))
+                held.append((x_axis_z, self._touches_the_table()))
+
+    r = Recorded(catalog["notebook"], make_controller("hinst"), seed=0).run()
+    assert r.tries[-1].grasp["type"] == "edge" and r.success, r.failure
+    assert held and all(not touching for _, touching in held)
+    assert min(z for z, _ in held) > math.sin(math.radians(60)), held  # hangs, not level

@@ -133,9 +133,9 @@ def test_the_hand_rides_smoothly_on_the_base_and_the_egg_arrives(monkeypatch):
     monkeypatch.setattr(SimHand, "set_mount", record)
     real_tick = ServiceEpisode.step_tick
 
-    def tick(self, phase, mount_at=None):
+    def tick(self, phase, mount_at=None, orient_at=None):
         self.phase_now = phase.value
-        return real_tick(self, phase, mount_at)
+        return real_tick(self, phase, mount_at, orient_at)
 
     monkeypatch.setattr(ServiceEpisode, "step_tick", tick)
     plan = {

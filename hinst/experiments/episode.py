@@ -25,10 +25,17 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
-from hinst.geometry import matrix_from_quaternion, min_jerk, slerp
+from hinst.geometry import (
+    axis_angle_matrix,
+    matrix_from_quaternion,
+    matrix_to_quaternion,
+    min_jerk,
+    slerp,
+)
 from hinst.instinct import GripCommand
 
 
@@ -68,9 +75,14 @@ class Episode:
     def substeps(self) -> int:
         return max(1, round(self.tick_s / self.world.config.dt_s))
 
-    def step_tick(self, phase, mount_at: Callable[[float], tuple] | None = None) -> GripCommand:
+    def step_tick(
+        self,
+        phase,
+        mount_at: Callable[[float], tuple] | None = None,
+        orient_at: Callable[[float], tuple] | None = None,
+    ) -> GripCommand:
         """One 20 ms tick: sense, decide, apply, physics; ``mount_at(substep_fraction)`` moves
-        the hand during the tick."""
+        the hand during the tick (and ``orient_at(substep_fraction)`` turns it)."""
         hand = self.hand
         fingers = hand.read_fingers()
         t0 = time.perf_counter()
@@ -85,7 +97,8 @@ class Episode:
         force = 0.0
         for k in range(n):
             if mount_at is not None:
-                hand.set_mount(mount_at((k + 1) / n), hand.orientation)
+                f = (k + 1) / n
+                hand.set_mount(mount_at(f), hand.orientation if orient_at is None else orient_at(f))
             hand.apply_servo()
             self.before_physics_step()
             world.step()
@@ -116,6 +129,7 @@ class Episode:
         on_progress: Callable[[float, float], None] | None = None,
         whole_ticks: bool = False,
         far: tuple[object, float] | None = None,
+        pivot: tuple[Any, Any, float] | None = None,
     ) -> GripCommand:
         """Move the mount to ``goal`` along a minimum-jerk path in ``duration_s``; a gated move
         makes no progress while the last command was not stable (at most ``max_wait_s`` of
@@ -125,9 +139,22 @@ class Episode:
         ``(i + 1) / n`` (else each moving tick adds ``tick_s / duration_s``). ``far``:
         ``(phase, distance_m)``, a tick that ends farther than ``distance_m`` from the goal runs
         in that phase instead (a lowering that is transport until it nears the surface).
+        ``pivot``: ``(centre_m, axis, angle_rad)``: instead of the straight line, turn the hand
+        (its position and orientation, and so whatever it holds rigidly) by ``angle_rad`` about
+        the world ``axis`` through ``centre_m``; ``goal`` is where that ends (``pivoted``).
         Returns the last command; ``move_stalled`` says afterwards whether a gated move ran out
         of waiting short of its goal (the robot knows: its arm did not get there)."""
         start = self.hand.position_m.copy()
+        orient = None
+        if pivot is not None:
+            centre, axis, angle = np.asarray(pivot[0], float), np.asarray(pivot[1], float), pivot[2]
+            r0 = matrix_from_quaternion(self.hand.orientation)
+            arm = start - centre
+
+            def orient(f, p0, p1):
+                R = axis_angle_matrix(axis, angle * min_jerk(p0 + (p1 - p0) * f))
+                return matrix_to_quaternion(R @ r0)
+
         goal = np.asarray(goal, float)
         sx, sy, sz = (float(v) for v in start)  # plain floats: this runs every physics step
         dx, dy, dz = (float(v) for v in goal - start)
@@ -148,6 +175,8 @@ class Episode:
 
             def at(f, p0=p0, p1=p1):
                 m = min_jerk(p0 + (p1 - p0) * f)
+                if orient is not None:
+                    return tuple(centre + axis_angle_matrix(axis, angle * m) @ arm)
                 return (sx + dx * m, sy + dy * m, sz + dz * m)
 
             if on_progress is not None:
@@ -155,7 +184,8 @@ class Episode:
             tick_phase = phase
             if far is not None and (1.0 - min_jerk(p1)) * length > far[1]:
                 tick_phase = far[0]
-            cmd = self.step_tick(tick_phase, at)
+            turn = None if orient is None else (lambda f, p0=p0, p1=p1: orient(f, p0, p1))
+            cmd = self.step_tick(tick_phase, at, turn)
             progress = p1
             if until is not None and until(cmd):
                 return cmd
@@ -194,7 +224,7 @@ class ObjectWatch:
     object's dent); ``crushed``: the squeeze (half the summed opposed forces) exceeded
     ``crush_force_n``; ``untouched_ticks``: ticks in a row with no hand contact; ``rise_m`` /
     ``max_rise_m``: height above where it started; ``offset_m``: its centre relative to the
-    palm, against ``reference_offset_m`` set when the grasp was made.
+    palm (in the palm's frame), against ``reference_offset_m`` set when the grasp was made.
     """
 
     def __init__(self, world, body: int, crush_force_n: float | None) -> None:
@@ -216,10 +246,15 @@ class ObjectWatch:
         self._reference_turn: np.ndarray | None = None
 
     def in_hand(self, palm_m: np.ndarray, palm_xyzw) -> tuple[np.ndarray, np.ndarray]:
-        """Where the object sits in the hand now: its offset to the palm and its rotation in the
-        palm's frame."""
+        """Where the object sits in the hand now: its offset to the palm and its rotation, both
+        in the palm's frame."""
         turn = matrix_from_quaternion(palm_xyzw).T @ self.world.rotation(self.body)
-        return self.offset(palm_m), turn
+        return self.offset(palm_m, palm_xyzw), turn
+
+    def sitting_at(self, palm_m: np.ndarray, palm_xyzw) -> np.ndarray:
+        """Where the object's centre would be with the palm at ``palm_m``, turned so, and the
+        object sitting in it as when the grasp was made."""
+        return palm_m + matrix_from_quaternion(palm_xyzw) @ self.reference_offset_m
 
     def grasp_made(self, palm_m: np.ndarray, palm_xyzw) -> None:
         """Remember where the object sits in the hand now (its offset and turn to the palm)."""
@@ -254,13 +289,14 @@ class ObjectWatch:
     def position(self) -> np.ndarray:
         return np.array(self.world.pose(self.body)[0])
 
-    def offset(self, palm_m: np.ndarray) -> np.ndarray:
-        return self.position() - palm_m
+    def offset(self, palm_m: np.ndarray, palm_xyzw) -> np.ndarray:
+        """The object's centre from the palm, in the palm's frame."""
+        return matrix_from_quaternion(palm_xyzw).T @ (self.position() - palm_m)
 
-    def held_check(self, palm_m: np.ndarray, lost_distance_m: float) -> tuple[bool, int]:
+    def held_check(self, palm_m: np.ndarray, palm_xyzw, lost_distance_m: float) -> tuple[bool, int]:
         """Update the rise and the untouched count; returns (moved more than
         ``lost_distance_m`` in the hand, ticks in a row without contact)."""
-        off = self.offset(palm_m)
+        off = self.offset(palm_m, palm_xyzw)
         rise = self.world.pose(self.body)[0][2] - self.z_start_m
         self.max_rise_m = max(self.max_rise_m, rise)
         self.untouched_ticks = self.untouched_ticks + 1 if self.grip_n <= 0.0 else 0

@@ -43,6 +43,7 @@ import numpy as np
 
 from hinst.controllers import GripController
 from hinst.experiments.episode import Episode, ObjectWatch
+from hinst.geometry import pivoted
 from hinst.grasp import Grasp, GraspConfig, choose_grasp
 from hinst.instinct import GripCommand, Phase, TactileReading
 from hinst.objects import ObjectSpec
@@ -61,6 +62,9 @@ FAILURE_MODES = (
 )
 
 
+TIP_AXIS = (0.0, -1.0, 0.0)  # the edge grasp tips up about the table's edge (along y), +x rising
+
+
 @dataclass(frozen=True)
 class PickupConfig:
     """The task's timing and geometry (seconds, metres)."""
@@ -72,6 +76,15 @@ class PickupConfig:
     max_wait_s: float = 4.0  # a gated move may wait this long in all for a stable grasp
     settle_after_grasp_s: float = 0.4  # hold still once stable, so the 0.4 s reference is of it
     lift_height_m: float = 0.10
+    # an object pinched at its edge (the edge grasp) that reaches further beyond the pinch than
+    # the lift's height (``Grasp.hang_m``, perceived) is first tipped up about its far edge on
+    # the table, the hand turning with it, until it hangs from the pinch (tip_up_rad), in
+    # tip_up_s; and tipped back down about its lower edge once set down, before the release. A
+    # pinch holds no torque about its own line (two opposed fingertips on a book's edge): lifted
+    # level, a book swung down about it (the notebook, seed 0, 50 degrees), and at 10 cm its far
+    # end stayed on the table (seed 9). A shorter object clears the table however it swings
+    tip_up_rad: float = math.pi / 2
+    tip_up_s: float = 1.5
     liftoff_height_m: float = 0.015  # the first of it slowly, while the weight comes on the grip
     liftoff_s: float = 0.6
     lift_s: float = 0.7
@@ -298,6 +311,8 @@ class PickupEpisode(Episode):
         self._video_every = video_every_ticks
         self.video = None
         self._let_go_of: Grasp | None = None  # the grasp the hand is letting go of
+        # tipped up (the edge grasp): the object's lower edge from the hand, else None
+        self._tip_arm_m: np.ndarray | None = None
 
     # -- the episode -------------------------------------------------------------------------
     def run(self) -> PickupResult:
@@ -537,7 +552,10 @@ class PickupEpisode(Episode):
     def _watch(self, m: GripCommand, phase: Phase) -> bool:
         """The judge's look at the object while it should be held; the robot acts only on what
         it perceives (``m.failed``); the ground truth is recorded, or ends a crushed episode."""
-        far, untouched = self.watch.held_check(self.hand.position_m, self.config.lost_distance_m)
+        hand = self.hand
+        far, untouched = self.watch.held_check(
+            hand.position_m, hand.orientation, self.config.lost_distance_m
+        )
         if self._lost_in is None and (far or untouched >= self.config.lost_ticks):
             self._lost_in = phase.value
         return m.failed or self.watch.crushed
@@ -613,13 +631,43 @@ class PickupEpisode(Episode):
             return self._record("not_lifted", True, "grasp"), True
         self.wait(Phase.GRASP, c.settle_after_grasp_s, until=lambda m: m.failed)
         self.watch.grasp_made(self.hand.position_m, self.hand.orientation)
+        self._palm_at_grasp = self.hand.position_m.copy()
+        self._grasp_orientation = self.hand.orientation
+        self._tip_arm_m = None
         self._lift_goal = self.hand.position_m + np.array([0.0, 0.0, c.lift_height_m])
-        liftoff_goal = self.hand.position_m + np.array([0.0, 0.0, c.liftoff_height_m])
+        if self._tips_up(grasp):
+            # tip it up about its far edge as the camera saw it
+            centre = np.asarray(grasp.pivot_m)
+            tip = (centre, TIP_AXIS, c.tip_up_rad)
+            goal = pivoted(self.hand.position_m, *tip)
+            self._tip_arm_m = centre - goal  # where its lower edge is, from the hand, once up
+            if self._run_stages(((Phase.LIFT, goal, c.tip_up_s, {"pivot": tip}),)):
+                return None, True
+        top = self.hand.position_m.copy()
+        self._lift_goal = top + np.array([0.0, 0.0, c.lift_height_m])
+        liftoff_goal = top + np.array([0.0, 0.0, c.liftoff_height_m])
         stages = (
             (Phase.LIFT, liftoff_goal, c.liftoff_s, {}),
             (Phase.LIFT, self._lift_goal, c.lift_s, {}),
         )
         return None, self._run_stages(stages)
+
+    def _tips_up(self, grasp: Grasp) -> bool:
+        """The rule: an edge grasp's object is tipped up if it reaches further beyond the pinch
+        than the lift's height (as the camera saw it); a shorter one clears the table however
+        it swings in the pinch."""
+        c = self.config
+        return grasp.pivot_m is not None and grasp.hang_m > c.lift_height_m and c.tip_up_rad != 0
+
+    def _tip_down(self) -> None:
+        """Set down standing on its lower edge, the edge grasp's object is tipped back down
+        about that edge (where it was below the hand once tipped up) before the release."""
+        c = self.config
+        tip = (self.hand.position_m + self._tip_arm_m, TIP_AXIS, -c.tip_up_rad)
+        goal = pivoted(self.hand.position_m, *tip)
+        watch = lambda m: self._watch(m, Phase.PLACE)  # noqa: E731
+        self.move(Phase.PLACE, goal, c.tip_up_s, gated=False, until=watch, pivot=tip)
+        self._tip_arm_m = None
 
     def _attempt(self, grasp: Grasp) -> TryRecord:
         """(A flat object: push it to the table's edge first.) Approach, grasp, lift, carry
@@ -643,7 +691,8 @@ class PickupEpisode(Episode):
                 (Phase.HOLD, None, c.hold_s, {}),
                 (Phase.PLACE, place_goal, c.place_s, {}),
             )
-            self._run_stages(stages)
+            if not self._run_stages(stages) and self._tip_arm_m is not None:
+                self._tip_down()
         if self.watch.crushed:
             self._open_and_rise(grasp)
             return self._record("crushed", True, self._lost_in)
@@ -663,7 +712,9 @@ class PickupEpisode(Episode):
         self.wait(Phase.RELEASE, c.release_timeout_s, until=lambda m: m.released)
         placed = np.array(self.world.pose(self.obj)[0])
         self._open_and_rise(grasp)
-        expected = place_goal + self.watch.reference_offset_m
+        # where it would lie, the hand at the planned set-down and turned as at the grasp
+        set_down = self._palm_at_grasp + np.array([0.0, carry_goal[1] - self._lift_goal[1], 0.003])
+        expected = self.watch.sitting_at(set_down, self._grasp_orientation)
         return self._record(self._judge_placement(placed, expected), False)
 
     def _carry_y_m(self) -> float:
@@ -711,6 +762,12 @@ class PickupEpisode(Episode):
         long without the drop also spared it there."""
         c = self.config
         self._let_go_of = grasp
+        if self._tip_arm_m is not None:  # tipped up and not back down: straight up, off it
+            self._tip_arm_m = None
+            self.open_and_rise(
+                Phase.RETREAT, (0.0, 0.0, 1.0), c.grasp.approach_height_m, c.retreat_s
+            )
+            return
         if grasp.kind == "edge":
             self.open_and_rise(Phase.RETREAT, (0.0, 0.0, -1.0), c.edge_drop_m, c.retreat_s)
             back = self.hand.position_m + c.grasp.approach_height_m * np.asarray(

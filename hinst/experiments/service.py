@@ -387,7 +387,7 @@ class ServiceEpisode(TongsSteps, PickupEpisode):
                 self.holding = name
                 # where the robot believes the object sits in its hand: where it grasped it
                 # relative to where it saw it
-                at_grasp = self._lift_goal - np.array([0.0, 0.0, c.lift_height_m])
+                at_grasp = self._palm_at_grasp
                 self._grip_offset = at_grasp - np.array(view.position_world_m)
                 rise = self.world.pose(body)[0][2] - self.watch.z_start_m  # the judge
                 ok = rise > c.held_lift_m and not self.watch.crushed
