@@ -516,5 +516,6 @@ def test_an_edge_grasped_book_is_tipped_up_to_hang_clear_and_set_down_lying(cata
 
     r = Recorded(catalog["notebook"], make_controller("hinst"), seed=0).run()
     assert r.tries[-1].grasp["type"] == "edge" and r.success, r.failure
+    assert r.tries[-1].tipped_up and r.to_dict()["tries"][-1]["tipped_up"] is True
     assert held and all(not touching for _, touching in held)
     assert min(z for z, _ in held) > math.sin(math.radians(60)), held  # hangs, not level

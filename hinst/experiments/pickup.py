@@ -165,6 +165,7 @@ class TryRecord:
     hold_slide_m: float | None = None  # the object's move in the hand, grasp to end of hold
     hold_turn_deg: float | None = None  # ... and its turn (ground truth; None if not held)
     grasp: dict = field(default_factory=dict)  # the grasp used: type, shape class, extents seen
+    tipped_up: bool = False  # an edge grasp's object tipped up to hang (PickupConfig.tip_up_rad)
 
 
 @dataclass
@@ -313,6 +314,7 @@ class PickupEpisode(Episode):
         self._let_go_of: Grasp | None = None  # the grasp the hand is letting go of
         # tipped up (the edge grasp): the object's lower edge from the hand, else None
         self._tip_arm_m: np.ndarray | None = None
+        self._tipped = False  # this attempt tipped its object up (the record says so)
 
     # -- the episode -------------------------------------------------------------------------
     def run(self) -> PickupResult:
@@ -547,6 +549,7 @@ class PickupEpisode(Episode):
             hold_slide_m=None if self._hold_motion is None else round(self._hold_motion[0], 5),
             hold_turn_deg=None if self._hold_motion is None else round(self._hold_motion[1], 2),
             grasp=self._grasp.to_json(),
+            tipped_up=self._tipped,
         )
 
     def _watch(self, m: GripCommand, phase: Phase) -> bool:
@@ -618,6 +621,7 @@ class PickupEpisode(Episode):
         self.watch.reset_attempt(self.world.pose(self.obj)[0][2])
         self._attempt_kp = None
         self._lost_in: str | None = None
+        self._tipped = False
         self._perceived = False
         self._hold_motion: tuple[float, float] | None = None
         # approach: descend with the fingers open
@@ -641,6 +645,7 @@ class PickupEpisode(Episode):
             tip = (centre, TIP_AXIS, c.tip_up_rad)
             goal = pivoted(self.hand.position_m, *tip)
             self._tip_arm_m = centre - goal  # where its lower edge is, from the hand, once up
+            self._tipped = True
             if self._run_stages(((Phase.LIFT, goal, c.tip_up_s, {"pivot": tip}),)):
                 return None, True
         top = self.hand.position_m.copy()
@@ -679,6 +684,7 @@ class PickupEpisode(Episode):
                 self._grasp = grasp
                 self.watch.reset_attempt(self.world.pose(self.obj)[0][2])
                 self._attempt_kp, self._lost_in, self._hold_motion = None, None, None
+                self._tipped = False
                 return self._record("not_lifted", True, "push")
         record, ended = self._grasp_and_lift(grasp)
         if record is not None:
