@@ -603,12 +603,19 @@ class PickupEpisode(Episode):
                     self._hold_motion = self.watch.in_hand_motion(hand.position_m, hand.orientation)
                     if c.disturb and not self._disturbance_held():
                         self._lost_in = "disturb"
-            if self.watch.crushed or m.failed:
-                self._perceived = m.failed
-                if m.failed and self._lost_in is None:
-                    # the robot felt it go before the judge's 60 ms had passed: it was lost here
-                    self._lost_in = phase.value
+            if self._ends_attempt(m, phase):
                 return True
+        return False
+
+    def _ends_attempt(self, m: GripCommand, phase: Phase) -> bool:
+        """After a stage: True if it ended the attempt (crushed, or the controller perceived a
+        failure), with the failure noted."""
+        if self.watch.crushed or m.failed:
+            self._perceived = m.failed
+            if m.failed and self._lost_in is None:
+                # the robot felt it go before the judge's 60 ms had passed: it was lost here
+                self._lost_in = phase.value
+            return True
         return False
 
     def _grasp_and_lift(self, grasp: Grasp) -> tuple[TryRecord | None, bool]:
@@ -664,15 +671,19 @@ class PickupEpisode(Episode):
         c = self.config
         return grasp.pivot_m is not None and grasp.hang_m > c.lift_height_m and c.tip_up_rad != 0
 
-    def _tip_down(self) -> None:
+    def _tip_down(self) -> bool:
         """Set down standing on its lower edge, the edge grasp's object is tipped back down
-        about that edge (where it was below the hand once tipped up) before the release."""
+        about that edge (where it was below the hand once tipped up) before the release; True
+        if that ended the attempt (as a stage of :meth:`_run_stages` would)."""
         c = self.config
         tip = (self.hand.position_m + self._tip_arm_m, TIP_AXIS, -c.tip_up_rad)
         goal = pivoted(self.hand.position_m, *tip)
         watch = lambda m: self._watch(m, Phase.PLACE)  # noqa: E731
-        self.move(Phase.PLACE, goal, c.tip_up_s, gated=False, until=watch, pivot=tip)
+        m = self.move(Phase.PLACE, goal, c.tip_up_s, gated=False, until=watch, pivot=tip)
+        if self._ends_attempt(m, Phase.PLACE):
+            return True  # still turned: the failure's retreat goes straight up
         self._tip_arm_m = None
+        return False
 
     def _attempt(self, grasp: Grasp) -> TryRecord:
         """(A flat object: push it to the table's edge first.) Approach, grasp, lift, carry
