@@ -464,6 +464,9 @@ class ServiceEpisode(TongsSteps, PickupEpisode):
             self.move_to_xy(self.first_seen[name][:2], 1.2)  # back where it was seen first
         down = self.hand.position_m - np.array([0.0, 0.0, c.lift_height_m - 0.003])
         self.move(Phase.PLACE, down, c.place_s, gated=False, until=lambda m: m.touchdown)
+        if self._tip_arm_m is not None:  # an edge grasp's object, tipped up: lay it back down
+            self._tip_down()
+            self._tip_arm_m = None
         self.wait(Phase.RELEASE, c.release_timeout_s, until=lambda m: m.released)
         self.open_and_rise(Phase.RETREAT, (0.0, 0.0, 1.0), 0.1, 0.5)
         self.controller.reset()
