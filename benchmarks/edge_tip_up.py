@@ -1,0 +1,103 @@
+"""What the edge grasp's tip-up buys: ``PickupConfig.tip_up_rad``.
+
+An object pinched at its edge (the edge grasp) that reaches further beyond the pinch than the
+10 cm lift is first tipped up about its far edge on the table, the hand turning with it, until
+it hangs from the pinch, and tipped back down once set down (the README's "How a pickup is
+judged"). This script runs Hinst on the flat objects of the catalog and of ``data/new_objects``
+(the ones the camera classes flat, picked by the edge grasp), ``--trials`` seeds each, once per
+tip-up angle (0 degrees: lifted level, as before the tip-up), and prints per angle the share
+picked with its 95 % Wilson interval, then each object's successes and how its other trials
+ended. Each finished trial is appended to ``OUT/tip-DEG/trials.jsonl`` at once and skipped on a
+re-run (``--out`` defaults to a folder named for the code's fingerprint).
+
+Usage: python benchmarks/edge_tip_up.py [--angles 0,90] [--trials 10] [--seed 0] [--out DIR]
+       [--jobs J]
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+# the objects whose plan is the edge grasp (flat as the camera sees them): the catalog's, and
+# those of data/new_objects (their file names)
+CATALOG = ("notebook", "usb_data_cable")
+NEW = ("hardback_book", "paperback_book", "phone", "chocolate_bar")
+
+
+def run_one(name: str, seed: int, angle_deg: float) -> dict:
+    """One pickup of ``name`` (a catalog name or a YAML path) with the tip-up at ``angle_deg``."""
+    from hinst.controllers import make_controller
+    from hinst.experiments.pickup import PickupConfig, run_pickup
+    from hinst.objects import resolve_object
+
+    spec = resolve_object(name)
+    config = PickupConfig(tip_up_rad=math.radians(angle_deg))
+    result, _ = run_pickup(spec, make_controller("hinst"), seed=seed, config=config)
+    return {
+        "key": f"{spec.name}|{seed}|{angle_deg:g}",
+        "object": spec.name,
+        "seed": seed,
+        "angle_deg": angle_deg,
+        "success": result.success,
+        "failure": result.failure,
+        "retries": result.retries,
+        "tipped_up": any(t.tipped_up for t in result.tries),
+        "duration_s": result.duration_s,
+    }
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--angles", default="0,90", help="tip-up angles in degrees, comma-separated")
+    ap.add_argument("--trials", type=int, default=10, help="seeds per object (the benchmark's 10)")
+    ap.add_argument("--seed", type=int, default=0, help="base seed (trial k: SEED*1000+k)")
+    ap.add_argument("--out", default=None, help="results folder (default: by code fingerprint)")
+    ap.add_argument("--jobs", type=int, default=-1, help="workers (default all cores)")
+    args = ap.parse_args()
+    try:
+        angles = [float(a) for a in args.angles.split(",")]
+    except ValueError:
+        ap.error(f"--angles: comma-separated numbers of degrees, got '{args.angles}'")
+    if any(not 0.0 <= a <= 90.0 for a in angles) or args.trials < 1:
+        ap.error("--angles must lie in 0..90 degrees and --trials be >= 1")
+
+    import pandas as pd
+    from joblib import Parallel, delayed
+
+    from hinst.experiments.analysis import wilson
+    from hinst.experiments.benchmark import TrialStore
+    from hinst.experiments.studies import study_dir
+    from hinst.paths import ROOT
+
+    names = list(CATALOG) + [str(ROOT / "data" / "new_objects" / f"{n}.yaml") for n in NEW]
+    short = [n.rsplit("/", 1)[-1].removesuffix(".yaml") for n in names]
+    seeds = [args.seed * 1000 + k for k in range(args.trials)]
+    out = Path(args.out) if args.out else study_dir("edge_tip_up")
+    print(f"edge grasp, hinst, {len(names)} flat objects x {len(seeds)} seeds; trials: {out}")
+    for angle in angles:
+        store = TrialStore(out / f"tip-{angle:g}")
+        done = store.load()
+        pairs = list(zip(short, names, strict=True))
+        keys = {(s, n, seed): f"{s}|{seed}|{angle:g}" for s, n in pairs for seed in seeds}
+        todo = [(n, seed) for (s, n, seed), key in keys.items() if key not in done]
+        par = Parallel(n_jobs=args.jobs, return_as="generator_unordered", batch_size=1)
+        for row in par(delayed(run_one)(n, seed, angle) for n, seed in todo):
+            store.append(row)
+            done[row["key"]] = row
+        t = pd.DataFrame([done[key] for key in keys.values()])
+        k, n = int(t.success.sum()), len(t)
+        lo, hi = wilson(k, n)
+        print(f"  tip-up {angle:g} degrees: picked {k / n:6.1%} [{lo:5.1%}, {hi:5.1%}] of {n}")
+        for name, rows in t.groupby("object", sort=False):
+            fails = rows.failure[~rows.success].value_counts()
+            how = ", ".join(f"{kind} {count}" for kind, count in fails.items())
+            print(
+                f"    {name:16s} {int(rows.success.sum()):2d} of {len(rows)}"
+                f"  (tipped up in {int(rows.tipped_up.sum())}){'; ' + how if how else ''}"
+            )
+
+
+if __name__ == "__main__":
+    main()
