@@ -26,8 +26,9 @@ CATALOG = ("notebook", "usb_data_cable")
 NEW = ("hardback_book", "paperback_book", "phone", "chocolate_bar")
 
 
-def run_one(name: str, seed: int, angle_deg: float) -> dict:
-    """One pickup of ``name`` (a catalog name or a YAML path) with the tip-up at ``angle_deg``."""
+def run_one(label: str, name: str, seed: int, angle_deg: float) -> dict:
+    """One pickup of ``name`` (a catalog name or a YAML path; ``label`` names it in the store)
+    with the tip-up at ``angle_deg``."""
     from hinst.controllers import make_controller
     from hinst.experiments.pickup import PickupConfig, run_pickup
     from hinst.objects import resolve_object
@@ -36,8 +37,8 @@ def run_one(name: str, seed: int, angle_deg: float) -> dict:
     config = PickupConfig(tip_up_rad=math.radians(angle_deg))
     result, _ = run_pickup(spec, make_controller("hinst"), seed=seed, config=config)
     return {
-        "key": f"{spec.name}|{seed}|{angle_deg:g}",
-        "object": spec.name,
+        "key": f"{label}|{seed}|{angle_deg:g}",
+        "object": label,
         "seed": seed,
         "angle_deg": angle_deg,
         "success": result.success,
@@ -81,9 +82,9 @@ def main() -> None:
         done = store.load()
         pairs = list(zip(short, names, strict=True))
         keys = {(s, n, seed): f"{s}|{seed}|{angle:g}" for s, n in pairs for seed in seeds}
-        todo = [(n, seed) for (s, n, seed), key in keys.items() if key not in done]
+        todo = [(s, n, seed) for (s, n, seed), key in keys.items() if key not in done]
         par = Parallel(n_jobs=args.jobs, return_as="generator_unordered", batch_size=1)
-        for row in par(delayed(run_one)(n, seed, angle) for n, seed in todo):
+        for row in par(delayed(run_one)(s, n, seed, angle) for s, n, seed in todo):
             store.append(row)
             done[row["key"]] = row
         t = pd.DataFrame([done[key] for key in keys.values()])
