@@ -65,7 +65,6 @@ def main() -> None:
         ap.error("--angles must lie in 0..90 degrees and --trials be >= 1")
 
     import pandas as pd
-    from joblib import Parallel, delayed
 
     from hinst.experiments.analysis import wilson
     from hinst.experiments.benchmark import TrialStore
@@ -78,16 +77,12 @@ def main() -> None:
     out = Path(args.out) if args.out else study_dir("edge_tip_up")
     print(f"edge grasp, hinst, {len(names)} flat objects x {len(seeds)} seeds; trials: {out}")
     for angle in angles:
-        store = TrialStore(out / f"tip-{angle:g}")
-        done = store.load()
-        pairs = list(zip(short, names, strict=True))
-        keys = {(s, n, seed): f"{s}|{seed}|{angle:g}" for s, n in pairs for seed in seeds}
-        todo = [(s, n, seed) for (s, n, seed), key in keys.items() if key not in done]
-        par = Parallel(n_jobs=args.jobs, return_as="generator_unordered", batch_size=1)
-        for row in par(delayed(run_one)(s, n, seed, angle) for s, n, seed in todo):
-            store.append(row)
-            done[row["key"]] = row
-        t = pd.DataFrame([done[key] for key in keys.values()])
+        calls = {
+            f"{s}|{seed}|{angle:g}": (run_one, s, n, seed, angle)
+            for s, n in zip(short, names, strict=True)
+            for seed in seeds
+        }
+        t = pd.DataFrame(TrialStore(out / f"tip-{angle:g}").fill(calls, args.jobs))
         k, n = int(t.success.sum()), len(t)
         lo, hi = wilson(k, n)
         print(f"  tip-up {angle:g} degrees: picked {k / n:6.1%} [{lo:5.1%}, {hi:5.1%}] of {n}")

@@ -60,7 +60,6 @@ def main() -> None:
         ap.error("--jumps must be >= 0 and --trials >= 1")
 
     import pandas as pd
-    from joblib import Parallel, delayed
 
     from hinst.experiments.analysis import push_failure_kinds, wilson
     from hinst.experiments.benchmark import TrialStore
@@ -73,14 +72,8 @@ def main() -> None:
     out = Path(args.out) if args.out else study_dir("push_reaction")
     print(f"push fault, hinst, {len(names)} objects in reach x {len(seeds)} seeds; trials: {out}")
     for jump in jumps:
-        store = TrialStore(out / f"jump-{jump}")
-        done = store.load()
-        todo = [(n, s) for n in names for s in seeds if f"{n}|{s}|{jump}" not in done]
-        par = Parallel(n_jobs=args.jobs, return_as="generator_unordered", batch_size=1)
-        for row in par(delayed(run_one)(n, s, jump) for n, s in todo):
-            store.append(row)
-            done[row["key"]] = row
-        t = pd.DataFrame([done[f"{n}|{s}|{jump}"] for n in names for s in seeds])
+        calls = {f"{n}|{s}|{jump}": (run_one, n, s, jump) for n in names for s in seeds}
+        t = pd.DataFrame(TrialStore(out / f"jump-{jump}").fill(calls, args.jobs))
         k, n = int(t.success.sum()), len(t)
         lo, hi = wilson(k, n)
         kinds = push_failure_kinds(t).value_counts()

@@ -161,3 +161,26 @@ def test_generate_objects_cli(tmp_path):
 
     assert generate_objects(4, 2) == generate_objects(4, 2)
     assert generate_objects(4, 2) != generate_objects(4, 3)
+
+
+_RUN: list[str] = []
+
+
+def _square(key: str, x: int) -> dict:
+    _RUN.append(key)
+    return {"key": key, "x": x * x}
+
+
+def test_a_store_fills_only_the_calls_it_lacks_and_returns_them_in_order(tmp_path):
+    # the benchmark scripts' resumable loop: a stored row is not run again
+    store = TrialStore(tmp_path)
+    store.append({"key": "b", "x": -1})  # stored before (by an earlier, interrupted run)
+    calls = {k: (_square, k, x) for k, x in (("a", 2), ("b", 3), ("c", 4))}
+    _RUN.clear()
+    rows = store.fill(calls, jobs=1)
+    assert [r["key"] for r in rows] == ["a", "b", "c"]
+    assert [r["x"] for r in rows] == [4, -1, 16]  # b kept as stored
+    assert sorted(_RUN) == ["a", "c"]
+    _RUN.clear()
+    assert store.fill(calls, jobs=1) == rows and _RUN == []  # a re-run runs nothing
+    assert len(store.load()) == 3

@@ -216,6 +216,21 @@ class TrialStore:
             f.flush()
             os.fsync(f.fileno())
 
+    def fill(self, calls: dict[str, tuple], jobs: int = -1) -> list[dict]:
+        """Run the calls not yet stored, in parallel, appending each finished row at once (a
+        re-run skips them); return every call's row, in the order of ``calls``. ``calls`` maps
+        a row's ``key`` to ``(function, *args)``; the function returns that row (with its key).
+        The benchmark scripts' resumable loop."""
+        from joblib import Parallel, delayed
+
+        done = self.load()
+        todo = [call for key, call in calls.items() if key not in done]
+        par = Parallel(n_jobs=jobs, return_as="generator_unordered", batch_size=1)
+        for row in par(delayed(fn)(*args) for fn, *args in todo):
+            self.append(row)
+            done[row["key"]] = row
+        return [done[key] for key in calls]
+
 
 def _ends_with_newline(path: Path) -> bool:
     with path.open("rb") as f:
