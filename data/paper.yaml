@@ -103,6 +103,10 @@ rows:
     what: held-out objects of my own (data/new_objects), within reach, Hinst vs fixed
     paper: (not in the paper)
     notebook: "04"
+  - key: new_objects_by_batch
+    what: held-out objects within reach, batch by batch (data/new_objects_batches.yaml; the last batch first run after the code it tests and not looked at since), Hinst vs fixed
+    paper: (not in the paper)
+    notebook: "04"
   - key: new_objects_not_always
     what: held-out objects within reach Hinst did not pick in every trial, and how those trials ended
     paper: (not in the paper)

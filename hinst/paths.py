@@ -17,6 +17,7 @@ RESULTS = ROOT / "results"  # long runs and caches; not committed
 EXECUTED = NOTEBOOKS / "executed"  # the last full run's executed notebooks (committed)
 CATALOG = DATA / "objects.yaml"
 NEW_OBJECTS = DATA / "new_objects"  # held-out objects for the generalisation test
+NEW_OBJECT_BATCHES = DATA / "new_objects_batches.yaml"  # when each held-out object was written
 PRACTICE_OBJECTS = DATA / "practice_objects.yaml"  # the tongs teaching and practice objects
 THRESHOLDS = DATA / "thresholds.json"
 HANDS = DATA / "hands"

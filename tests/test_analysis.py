@@ -10,28 +10,49 @@ from hinst.experiments.headlines import push_values
 
 def _faults() -> pd.DataFrame:
     rows = [
-        # object, fault, success, peak grip (N), out of reach
-        ("grape", "push", False, 2.0, ""),
-        ("grape", "push", False, 2.5, ""),
-        ("can", "push", True, 30.0, ""),
-        ("can", "push", False, 20.0, ""),
-        ("can", "noise_3x", True, 1.0, ""),  # another fault: left out
-        ("balloon", "push", False, 19.0, "too wide"),  # out of reach: left out
+        # object, fault, success, peak grip (N), grip at the push (N), out of reach
+        ("grape", "push", False, 2.0, 1.5, ""),
+        ("grape", "push", False, 2.5, None, ""),  # lost before its carry reached the push
+        ("can", "push", True, 30.0, 25.0, ""),
+        ("can", "push", False, 20.0, 5.0, ""),  # its peak came after the push
+        ("can", "noise_3x", True, 1.0, None, ""),  # another fault: left out
+        ("balloon", "push", False, 19.0, 19.0, "too wide"),  # out of reach: left out
     ]
     return pd.DataFrame(
-        rows, columns=["object", "fault", "success", "peak_grip_force_n", "out_of_reach"]
+        rows,
+        columns=[
+            "object",
+            "fault",
+            "success",
+            "peak_grip_force_n",
+            "push_grip_force_n",
+            "out_of_reach",
+        ],
     ).assign(failure=None)
 
 
-def test_the_push_trials_are_split_by_friction_times_grip_against_the_shove():
+def test_the_push_trials_are_split_by_friction_times_the_grip_at_the_push_against_the_shove():
     push = push_holding(_faults(), {"grape": 0.45, "can": 0.35, "balloon": 0.8}, 3.0)
     assert list(push.object) == ["grape", "grape", "can", "can"]
+    assert push.friction_hold_n.tolist()[::2] == pytest.approx([0.675, 8.75])
+    assert push.friction_hold_n.iloc[3] == pytest.approx(1.75)  # not the peak's 7 N
+    assert push.pushed.tolist() == [True, False, True, True]
+    assert push.above_push.tolist() == [False, False, True, False]
+    v = push_values(push, 3.0)["push_margin"]
+    assert v["value"]["above"]["value"] == pytest.approx(1.0)
+    assert v["value"]["below"]["value"] == pytest.approx(0.0) and v["value"]["below"]["n"] == 2
+    assert v["value"]["not_pushed"] == 1
+    assert "100 % of the 1 trials whose friction x grip at the push" in v["text"]
+    assert "1 trials lost before their carry reached it" in v["text"]
+
+
+def test_results_stored_without_the_grip_at_the_push_use_the_peak_grip():
+    push = push_holding(
+        _faults().drop(columns="push_grip_force_n"), {"grape": 0.45, "can": 0.35}, 3.0
+    )
     assert push.friction_hold_n.tolist() == pytest.approx([0.9, 1.125, 10.5, 7.0])
     assert push.above_push.tolist() == [False, False, True, True]
-    v = push_values(push, 3.0)["push_margin"]
-    assert v["value"]["above"]["value"] == pytest.approx(0.5)
-    assert v["value"]["below"]["value"] == pytest.approx(0.0)
-    assert "50 % of the 2 trials" in v["text"] and "0 % of the 2 below" in v["text"]
+    assert "friction x peak grip" in push_values(push, 3.0)["push_margin"]["text"]
 
 
 def test_the_push_figure_marks_the_shove():
@@ -42,6 +63,7 @@ def test_the_push_figure_marks_the_shove():
     ax = fig.axes[0]
     assert ax.get_xscale() == "log"
     assert any(line.get_xdata()[0] == 3.0 for line in ax.get_lines())
+    assert "at the push" in ax.get_xlabel()
 
 
 def _teaching_rows() -> pd.DataFrame:

@@ -610,3 +610,23 @@ def test_a_2_gram_box_is_held_when_the_solver_iterates_for_its_mass_ratio():
     with World(PhysicsConfig(max_solver_iterations=50)) as w:
         r, _ = run_pickup(spec, make_controller("hinst"), seed=0, world=w)
     assert not r.success and r.failure == "slipped", r.failure
+
+
+def test_the_push_fault_records_the_grip_the_shove_met(catalog):
+    # the push study splits its trials by the friction the grip could oppose the shove with: the
+    # grip in the tick before the shove, not the peak over the whole pickup
+    from dataclasses import replace
+
+    from hinst.experiments.pickup import PickupConfig, PickupEpisode
+
+    pushed = PickupEpisode(
+        catalog["can"],
+        make_controller("hinst"),
+        seed=0,
+        config=replace(PickupConfig(), push_force_n=3.0),
+    ).run()
+    assert pushed.push_grip_force_n is not None
+    assert 0.5 < pushed.push_grip_force_n <= pushed.peak_grip_force_n
+    assert pushed.to_dict()["push_grip_force_n"] == pushed.push_grip_force_n
+    calm = PickupEpisode(catalog["can"], make_controller("hinst"), seed=0).run()
+    assert calm.push_grip_force_n is None

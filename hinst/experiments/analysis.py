@@ -181,18 +181,56 @@ def success_by_grasp(table: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame({"trials": g.size(), "success": g.mean()})
 
 
+def success_by_batch(table: pd.DataFrame, batches) -> pd.DataFrame:
+    """Held-out trials within reach per batch (``batches``: :class:`hinst.held_out.HeldOutBatch`
+    list, in order): the batch's objects within reach, and per controller its trials, success
+    and the 95 % Wilson interval of the success (rows: batch; columns: ``objects``, then
+    ``<controller> trials``, ``<controller>``, ``<controller> lo``, ``<controller> hi``)."""
+    t = within_reach(table)
+    rows = []
+    for b in batches:
+        g = t[t.object.isin(b.objects)]
+        row: dict = {"batch": b.name, "objects": int(g.object.nunique())}
+        for ctrl, c in g.groupby("controller", sort=True):
+            k, n = int(c.success.sum()), len(c)
+            lo, hi = wilson(k, n)
+            row |= {f"{ctrl} trials": n, ctrl: k / n, f"{ctrl} lo": lo, f"{ctrl} hi": hi}
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("batch")
+
+
 def push_holding(
     faults: pd.DataFrame, friction: dict[str, float], push_force_n: float
 ) -> pd.DataFrame:
     """The push fault's trials, each with the friction its grip could oppose the shove with:
-    the object's friction coefficient times the trial's peak grip force (the sum of the hand's
-    normal forces on the object, the peak over the whole pickup: an upper bound on the grip at
-    the moment of the push). ``above_push``: that friction exceeds the push's ``push_force_n``.
-    Trials of objects outside the hand's reach are left out."""
+    the object's friction coefficient times the grip force in the tick before the shove (the
+    sum of the hand's normal forces on the object; ``push_grip_force_n``, the last attempt's
+    push). ``pushed``: the trial's carry reached the push (a trial whose object was never
+    lifted has none); ``above_push``: pushed, and that friction exceeds the push's
+    ``push_force_n``. A table without ``push_grip_force_n`` (results stored before it was
+    recorded) uses the peak grip over the whole pickup instead, an upper bound on the grip at
+    the push (``grip_at``: which one). Trials of objects outside the hand's reach are left
+    out."""
     t = within_reach(faults[faults.fault == "push"]).copy()
-    t["friction_hold_n"] = t.object.map(friction) * t.peak_grip_force_n
-    t["above_push"] = t.friction_hold_n > push_force_n
-    return t[["object", "success", "failure", "peak_grip_force_n", "friction_hold_n", "above_push"]]
+    if "push_grip_force_n" in t:
+        grip, t["grip_at"] = t.push_grip_force_n.astype(float), "push"
+    else:
+        grip, t["grip_at"] = t.peak_grip_force_n.astype(float), "peak"
+    t["friction_hold_n"] = t.object.map(friction) * grip
+    t["pushed"] = grip.notna()
+    t["above_push"] = t.pushed & (t.friction_hold_n > push_force_n)
+    return t[
+        [
+            "object",
+            "success",
+            "failure",
+            "peak_grip_force_n",
+            "friction_hold_n",
+            "grip_at",
+            "pushed",
+            "above_push",
+        ]
+    ]
 
 
 def push_failure_kinds(trials: pd.DataFrame) -> pd.Series:

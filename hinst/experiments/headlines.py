@@ -384,20 +384,49 @@ def service_values(score: dict, steps: pd.DataFrame, results: dict) -> dict:
     }
 
 
+def held_out_batch_values(by_batch: pd.DataFrame, batches) -> dict:
+    """The held-out objects within reach batch by batch (``by_batch``:
+    :func:`hinst.experiments.analysis.success_by_batch`; ``batches``: their record), each with
+    how it was first run: the last batch's rate is the one on objects not looked at since."""
+    info = {b.name: b for b in batches}
+    value, parts = {}, []
+    for name, row in by_batch.iterrows():
+        n = row.get("hinst trials")
+        if n is None or pd.isna(n):  # no trial of this batch (the quick run's subset)
+            value[name] = {"objects": 0, "hinst": rate(0, 0), "fixed": None}
+            parts.append(f"batch {name}: no trials")
+            continue
+        h = rate(int(round(row["hinst"] * n)), int(n))
+        fixed = float(row["fixed"]) if "fixed" in row and pd.notna(row["fixed"]) else None
+        value[name] = {"objects": int(row["objects"]), "hinst": h, "fixed": fixed}
+        parts.append(
+            f"batch {name} ({info[name].written}, {int(row['objects'])} objects within reach; "
+            f"first run: {info[name].first_run}): Hinst {h['text']}"
+            + (f", fixed {_pct(fixed)}" if fixed is not None else "")
+        )
+    return {"new_objects_by_batch": {"value": value, "text": "; ".join(parts)}}
+
+
 def push_values(push: pd.DataFrame, push_force_n: float) -> dict:
-    """The push fault split by whether the grip's friction exceeds the shove
-    (:func:`hinst.experiments.analysis.push_holding`'s table)."""
-    above, below = push[push.above_push], push[~push.above_push]
+    """The push fault split by whether the grip's friction at the push exceeds the shove
+    (:func:`hinst.experiments.analysis.push_holding`'s table); the trials whose carry never
+    reached the push are counted apart."""
+    pushed = push[push.pushed]
+    above, below = pushed[pushed.above_push], pushed[~pushed.above_push]
+    grip = "grip at the push" if (push.grip_at == "push").all() else "peak grip"
+    unpushed = len(push) - len(pushed)
     return {
         "push_margin": {
             "value": {
                 "above": rate(int(above.success.sum()), len(above)),
                 "below": rate(int(below.success.sum()), len(below)),
+                "not_pushed": unpushed,
                 "push_force_n": float(push_force_n),
             },
             "text": f"held in {_pct(above.success.mean()) if len(above) else 'no'} of the "
-            f"{len(above)} trials whose friction x peak grip exceeds the {push_force_n:g} N "
+            f"{len(above)} trials whose friction x {grip} exceeds the {push_force_n:g} N "
             f"shove, in {_pct(below.success.mean()) if len(below) else 'no'} of the "
-            f"{len(below)} below it",
+            f"{len(below)} below it"
+            + (f"; {unpushed} trials lost before their carry reached it" if unpushed else ""),
         }
     }

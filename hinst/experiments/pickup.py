@@ -182,6 +182,9 @@ class PickupResult:
     tries: list[TryRecord] = field(default_factory=list)
     peak_dent_m: float = 0.0  # the deepest a fingertip pressed into the object
     crush_force_n: float | None = None  # the object's damage limit (for the squeeze ratio)
+    # the push fault: the hand's summed normal force on the object in the tick before the shove
+    # (the last attempt's push; None if no carry reached it)
+    push_grip_force_n: float | None = None
 
     @property
     def grasp(self) -> dict:
@@ -345,6 +348,7 @@ class PickupEpisode(Episode):
         self.video = _Video(self._video_path, self._video_every) if self._video_path else None
         self.start_clock()
         self.attempt = 0
+        self._push_grip_n: float | None = None
         try:
             self._settle()
             tries = self._attempts(grasp)
@@ -367,6 +371,7 @@ class PickupEpisode(Episode):
             tries=tries,
             peak_dent_m=round(self.watch.peak_dent_m, 5),
             crush_force_n=self.spec.crush_force_n,
+            push_grip_force_n=self._push_grip_n,
         )
 
     def _attempts(self, grasp: Grasp) -> list[TryRecord]:
@@ -796,6 +801,7 @@ class PickupEpisode(Episode):
         """The push fault: a shove on the object as the carry passes its halfway point."""
         c = self.config
         if c.push_force_n > 0 and p0 < 0.5 <= p1:
+            self._push_grip_n = round(self.watch.grip_n, 3)
             steps = round(c.push_duration_s / self.world.config.dt_s)
             self.world.push(self.obj, (c.push_force_n, 0.0, 0.0), steps)
 

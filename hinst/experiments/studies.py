@@ -108,8 +108,9 @@ def new_objects_benchmark(
     quick: bool = False,
     progress: bool = True,
 ) -> pd.DataFrame:
-    """The held-out objects of ``data/new_objects/`` (written for this test, never tuned on):
-    flat, heavy, small, large and soft things of every shape class."""
+    """The held-out objects of ``data/new_objects/``, written for this test: flat, heavy,
+    small, large and soft things of every shape class (``data/new_objects_batches.yaml``
+    records when each batch was written and how it was first run)."""
     from hinst.objects import load_objects
 
     specs, errors = load_objects(paths.NEW_OBJECTS)

@@ -8,6 +8,7 @@ from hinst.plots._base import FINGER_COLORS, save
 from hinst.plots.pickups import (
     fig4a_success,
     fig4b_comparison,
+    fig_held_out_batches,
     fig_push_margin,
     fig_robustness,
     fig_tradeoff,
@@ -33,6 +34,7 @@ __all__ = [
     "fig6c_tactile",
     "figS5_threshold_calibration",
     "figS6_pressure_angle",
+    "fig_held_out_batches",
     "fig_push_margin",
     "fig_robustness",
     "fig_tradeoff",

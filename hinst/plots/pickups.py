@@ -180,17 +180,60 @@ def fig_robustness(table: pd.DataFrame, healthy_success: float | None = None):
 
 def fig_push_margin(push: pd.DataFrame, push_force_n: float, seed: int = 0):
     """The push fault, trial by trial: held or lost against the friction its grip could oppose
-    the shove with (friction coefficient x peak grip force; see
-    :func:`hinst.experiments.analysis.push_holding`), with the push's force marked."""
+    the shove with (friction coefficient x the grip force at the push, or the peak grip for
+    results stored without it; see :func:`hinst.experiments.analysis.push_holding`), with the
+    push's force marked. Trials whose carry never reached the push are left out."""
     fig, ax = plt.subplots(figsize=(7, 3.0))
-    hold = np.maximum(push.friction_hold_n.to_numpy(float), 1e-2)
-    held = push.success.to_numpy(bool)
+    pushed = push[push.pushed] if "pushed" in push else push
+    hold = np.maximum(pushed.friction_hold_n.to_numpy(float), 1e-2)
+    held = pushed.success.to_numpy(bool)
     outcome_strip(ax, ((hold[~held], "#7f8c8d", "lost"), (hold[held], "#c0392b", "held")), seed)
     ax.axvline(push_force_n, color="k", ls="--", lw=1, label=f"the push: {push_force_n:g} N")
     ax.set_xscale("log")
     ax.set_yticks([0, 1], ["lost", "held"])
-    ax.set_xlabel("object's friction x peak grip force (N)")
+    at_push = "grip_at" in push and (push.grip_at == "push").all()
+    grip = "grip force at the push" if at_push else "peak grip force"
+    ax.set_xlabel(f"object's friction x {grip} (N)")
     ax.set_title("the push in transport, against the friction the grip could oppose it with")
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return fig
+
+
+def fig_held_out_batches(by_batch: pd.DataFrame, batches):
+    """Success on the held-out objects within reach, batch by batch, per controller, with the
+    95 % Wilson interval (``by_batch``: :func:`hinst.experiments.analysis.success_by_batch`;
+    ``batches``: the :class:`hinst.held_out.HeldOutBatch` list, for each batch's date)."""
+    written = {b.name: b.written for b in batches}
+    controllers = [c for c in ("hinst", "fixed") if c in by_batch]
+    fig, ax = plt.subplots(figsize=(7, 3.2))
+    x = np.arange(len(by_batch))
+    width = 0.8 / max(1, len(controllers))
+    for i, ctrl in enumerate(controllers):
+        p = 100 * by_batch[ctrl].to_numpy(float)
+        err = 100 * np.abs(
+            np.vstack(
+                [by_batch[ctrl] - by_batch[f"{ctrl} lo"], by_batch[f"{ctrl} hi"] - by_batch[ctrl]]
+            )
+        )
+        pos = x + (i - (len(controllers) - 1) / 2) * width
+        ax.bar(pos, p, width, yerr=err, capsize=3, color=CONTROLLER_COLORS[ctrl], label=ctrl)
+        for xi, pi, n in zip(pos, p, by_batch[f"{ctrl} trials"], strict=True):
+            if np.isnan(pi):
+                continue
+            ax.text(
+                xi, 2, f"{pi:.0f} %\n{int(n)}", ha="center", va="bottom", fontsize=7, color="white"
+            )
+    ax.set_xticks(
+        x,
+        [
+            f"batch {b}\n{written.get(b, '')}, {int(o)} objects"
+            for b, o in zip(by_batch.index, by_batch.objects, strict=True)
+        ],
+    )
+    ax.set_ylim(0, 105)
+    ax.set_ylabel("success within reach (%)")
+    ax.set_title("held-out objects, by the batch they were written in")
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     return fig

@@ -1,0 +1,33 @@
+# The held-out objects of data/new_objects/, batch by batch: when each batch was written and how
+# it was first run (data/new_objects/README.md tells the story). Read by
+# hinst.held_out.load_batches; every object of data/new_objects/ is in exactly one batch.
+#
+# first_run: what first ran the batch. note: what was done with its objects since, as recorded
+# (an object traced, or on which a grasp rule was found, is no longer unseen in the strict sense).
+# Add a batch here when you add objects; never move an object between batches.
+batches:
+  - name: "1"
+    written: "2026-12-17"
+    first_run: with the grasp repertoire
+    note: >-
+      Since looked at while the grasp rule changed: the cereal box, the marker and the pen (rules
+      found on them), and others traced since (README of data/new_objects).
+    objects: [apple, bean_can, cereal_box, chocolate_bar, eraser, foam_ball_20cm, hardback_book,
+              jam_jar, kitchen_sponge, marker, milk_carton_1l, mug, pen, phone]
+  - name: "2"
+    written: "2026-12-17"
+    first_run: the full reproduction, with no change to the code after it
+    note: Some were traced since (the soap bar).
+    objects: [glue_stick, paperback_book, plush_toy, soap_bar, tv_remote, walnut,
+              water_bottle_500ml]
+  - name: "3"
+    written: "2026-12-18"
+    first_run: hinst benchmark --objects on the two, with no change to the code after it
+    note: The AA cell was traced since, and a grasp tried on it was not adopted.
+    objects: [pencil, aa_battery]
+  - name: "4"
+    written: "2026-12-18"
+    first_run: the full reproduction run after the batch was committed (notebook 04), with no change to the code after it
+    note: Not looked at since.
+    objects: [cd_case, deck_of_cards, dice_16mm, golf_ball, hockey_puck, lip_balm, shampoo_bottle,
+              stress_ball, toilet_roll, tuna_can, wallet]
