@@ -27,7 +27,10 @@ batches:
     objects: [pencil, aa_battery]
   - name: "4"
     written: "2026-12-18"
-    first_run: the full reproduction run after the batch was committed (notebook 04), with no change to the code after it
-    note: Not looked at since.
+    first_run: >-
+      the full reproduction at 76dd5c6 (notebook 04); the pickups there behave as at b31f66d,
+      where the batch was committed (every study of the older objects equal trial by trial)
+    note: >-
+      After the first run the deck of cards and the lip balm (0 of 10 each) were traced.
     objects: [cd_case, deck_of_cards, dice_16mm, golf_ball, hockey_puck, lip_balm, shampoo_bottle,
               stress_ball, toilet_roll, tuna_can, wallet]

@@ -56,7 +56,7 @@ rows:
     paper: (not in the paper)
     notebook: "04"
   - key: push_margin
-    what: the push in transport, by whether the grip's friction (friction x peak grip) exceeds the shove
+    what: the push in transport, by whether the grip's friction (friction x the grip at the push) exceeds the shove
     paper: (not in the paper)
     notebook: "04"
   - key: generated

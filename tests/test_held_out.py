@@ -84,7 +84,7 @@ def test_the_held_out_success_is_split_by_batch_within_reach():
     assert by.loc["2", "hinst"] == 1.0 and by.loc["2", "hinst lo"] < 1.0
     v = held_out_batch_values(by, batches)["new_objects_by_batch"]
     assert v["value"]["1"]["hinst"]["n"] == 4 and v["value"]["2"]["fixed"] == 0.0
-    assert "batch 2 (2026-12-18, 1 objects within reach" in v["text"]
+    assert "batch 2 (2026-12-18, 1 objects within reach): Hinst 100.0 %" in v["text"]
     assert "batch 3: no trials" in v["text"] and v["value"]["3"]["hinst"]["n"] == 0
 
     from hinst.plots import fig_held_out_batches

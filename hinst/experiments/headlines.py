@@ -386,8 +386,8 @@ def service_values(score: dict, steps: pd.DataFrame, results: dict) -> dict:
 
 def held_out_batch_values(by_batch: pd.DataFrame, batches) -> dict:
     """The held-out objects within reach batch by batch (``by_batch``:
-    :func:`hinst.experiments.analysis.success_by_batch`; ``batches``: their record), each with
-    how it was first run: the last batch's rate is the one on objects not looked at since."""
+    :func:`hinst.experiments.analysis.success_by_batch`; ``batches``: their record, which says
+    how each was first run and what was done with it since)."""
     info = {b.name: b for b in batches}
     value, parts = {}, []
     for name, row in by_batch.iterrows():
@@ -400,9 +400,8 @@ def held_out_batch_values(by_batch: pd.DataFrame, batches) -> dict:
         fixed = float(row["fixed"]) if "fixed" in row and pd.notna(row["fixed"]) else None
         value[name] = {"objects": int(row["objects"]), "hinst": h, "fixed": fixed}
         parts.append(
-            f"batch {name} ({info[name].written}, {int(row['objects'])} objects within reach; "
-            f"first run: {info[name].first_run}): Hinst {h['text']}"
-            + (f", fixed {_pct(fixed)}" if fixed is not None else "")
+            f"batch {name} ({info[name].written}, {int(row['objects'])} objects within reach): "
+            f"Hinst {h['text']}" + (f", fixed {_pct(fixed)}" if fixed is not None else "")
         )
     return {"new_objects_by_batch": {"value": value, "text": "; ".join(parts)}}
 
