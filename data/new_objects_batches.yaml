@@ -31,6 +31,7 @@ batches:
       the full reproduction at 76dd5c6 (notebook 04); the pickups there behave as at b31f66d,
       where the batch was committed (every study of the older objects equal trial by trial)
     note: >-
-      After the first run the deck of cards and the lip balm (0 of 10 each) were traced.
+      After the first run the deck of cards and the lip balm (0 of 10 each) were traced; the
+      side wrap's reach rule (GraspConfig.wrap_max_reach_miss_m) was found on the lip balm.
     objects: [cd_case, deck_of_cards, dice_16mm, golf_ball, hockey_puck, lip_balm, shampoo_bottle,
               stress_ball, toilet_roll, tuna_can, wallet]

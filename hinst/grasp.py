@@ -98,6 +98,12 @@ class GraspConfig:
     small_width_m: float = 0.035  # narrower than this: a fingertip pinch
     pinch_max_width_m: float = 0.085  # wider than this across: a wrap
     bulky_volume_m3: float = 4.0e-4  # a lump with more visible volume (400 cm3): a wrap
+    # a wrap from the side whose closed fingertips would stop further than this short of their
+    # targets on the object's far half (the inverse kinematics' worst miss) cannot close round
+    # it: a thing as thin as a lip balm (15 mm) lies closer to the palm than the bent fingers
+    # reach; half a pad. (From above, the fingers meet a wrapped lump's sides far out from the
+    # palm, before their targets inside it: no such test.)
+    wrap_max_reach_miss_m: float = 0.5 * TIP_RADIUS_M
     tall_aspect: float = 1.5  # a cup-shaped object this many times taller than wide: a wrap
     wrap_gap_m: float = 0.004  # wrap: the object's near side this far from the palm face
     # a wrap from the side of a round footprint (a bottle, a can) closes its fingertips on the
@@ -338,6 +344,11 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
       ``bulky_volume_m3``) -> ``wrap`` from above; otherwise ``pinch`` (a long thin thing, a
       marker, takes every finger that reaches along it: two fingertips alone let it spin about
       the squeeze axis).
+
+    A wrap from the side the fingers cannot close (its closed posture out of their reach by
+    more than ``wrap_max_reach_miss_m``: a thing thinner than the bent fingers reach, held
+    against the palm) is planned as a fingertip pinch if narrower than ``small_width_m``, else
+    a pinch, from the side (:func:`choose_grasp`).
 
     ``firmer`` (a retry after a failed attempt): the edge grasp pushes the object as far over
     the edge as ``max_overhang_fraction`` allows (not just ``edge_overhang_m``), so the hand
@@ -625,6 +636,12 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
     the pinch of the overhang."""
     c = config or GraspConfig()
     kind = grasp_kind(view, c, firmer)
+    if kind == "wrap":
+        wrap = _grasp_of_kind(view, c, "wrap")
+        if not wrap.side or wrap.reach_error_m <= c.wrap_max_reach_miss_m:
+            return wrap
+        # the fingers cannot close round it: the pinch the rule gives a thing of its width
+        kind = "fingertip" if view.extents_m[1] < c.small_width_m else "pinch"
     if kind == "edge":
         if is_a_stick(view, c):
             return _stick_edge_grasp(view, c, firmer)

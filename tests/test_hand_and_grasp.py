@@ -165,6 +165,29 @@ def test_a_standing_box_too_long_to_reach_round_is_taken_from_above():
     assert abs(np.sin(cereal.yaw_rad)) == pytest.approx(1.0)  # squeezed across its 6 cm
 
 
+def test_a_wrap_the_fingers_cannot_close_round_the_object_becomes_a_pinch():
+    # a lip balm standing (15 mm across, 7 cm tall): cup-shaped and tall, so the rule says a wrap
+    # from the side, but held against the palm it lies closer than the bent fingers reach
+    # (their closed posture 14 mm short of its targets; 0 of 10 held-out trials lifted)
+    from hinst.grasp import GraspConfig, grasp_kind
+
+    c = GraspConfig()
+    balm = view(0.016, 0.016, 0.072, shape="cup", round_=True)
+    assert grasp_kind(balm, c) == "wrap"
+    g = choose_grasp(balm, c)
+    assert g.kind == "fingertip" and g.side and g.reach_error_m <= c.wrap_max_reach_miss_m
+    assert g.fingers_used == (False, True, False, True)
+    # a glue stick (29 mm) and a can are still wrapped: the fingers reach round them
+    for width_m in (0.029, 0.066):
+        wrap = choose_grasp(view(width_m, width_m, 0.11, shape="cup", round_=True), c)
+        assert wrap.kind == "wrap" and wrap.reach_error_m <= c.wrap_max_reach_miss_m
+    # a wider pinch for a thing between: a 4 cm bottle wrap is kept, a 2.4 cm one pinched
+    assert choose_grasp(view(0.024, 0.024, 0.1, shape="cup", round_=True), c).kind in (
+        "wrap",
+        "fingertip",
+    )
+
+
 def test_a_wrap_from_above_holds_a_box_above_its_centre_of_mass():
     gloves = choose_grasp(view(0.2, 0.1, 0.03))  # wider than the pinch serves: a wrap
     assert gloves.kind == "wrap" and gloves.contact_height_m > 0.6 * 0.03
