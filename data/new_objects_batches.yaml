@@ -35,3 +35,11 @@ batches:
       side wrap's reach rule (GraspConfig.wrap_max_reach_miss_m) was found on the lip balm.
     objects: [cd_case, deck_of_cards, dice_16mm, golf_ball, hockey_puck, lip_balm, shampoo_bottle,
               stress_ball, toilet_roll, tuna_can, wallet]
+  - name: "5"
+    written: "2026-12-18"
+    first_run: >-
+      the full reproduction at the commit that added the batch (notebook 04), after the side
+      wrap's reach rule, with no change to the code after it
+    note: Not looked at since.
+    objects: [deodorant_spray, juggling_ball, ketchup_bottle, kiwi_fruit, matchbox, puzzle_cube,
+              sticky_note_pad, tealight_candle, wooden_block, yogurt_pot]
