@@ -204,9 +204,9 @@ def push_holding(
 ) -> pd.DataFrame:
     """The push fault's trials, each with the friction its grip could oppose the shove with:
     the object's friction coefficient times the grip force in the tick before the shove (the
-    sum of the hand's normal forces on the object; ``push_grip_force_n``, the last attempt's
-    push). ``pushed``: the trial's carry reached the push (a trial whose object was never
-    lifted has none); ``above_push``: pushed, and that friction exceeds the push's
+    sum of the hand's normal forces on the object; ``push_grip_force_n``, at the trial's last
+    push, a retry's if a retry's carry reached it). ``pushed``: a carry of the trial reached
+    the push (a trial whose object was never lifted has none); ``above_push``: pushed, and that friction exceeds the push's
     ``push_force_n``. A table without ``push_grip_force_n`` (results stored before it was
     recorded) uses the peak grip over the whole pickup instead, an upper bound on the grip at
     the push (``grip_at``: which one). Trials of objects outside the hand's reach are left
