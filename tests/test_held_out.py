@@ -23,7 +23,7 @@ def test_the_project_record_puts_every_held_out_object_in_exactly_one_batch():
     names = [n for b in batches for n in b.objects]
     assert sorted(names) == sorted(s.name for s in load_objects(NEW_OBJECTS)[0])
     assert len(names) == len(set(names))
-    assert [b.name for b in batches] == ["1", "2", "3", "4"]
+    assert [b.name for b in batches] == [str(k) for k in range(1, len(batches) + 1)]  # in order
 
 
 def _write(tmp_path, text: str):

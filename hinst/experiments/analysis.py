@@ -206,11 +206,11 @@ def push_holding(
     the object's friction coefficient times the grip force in the tick before the shove (the
     sum of the hand's normal forces on the object; ``push_grip_force_n``, at the trial's last
     push, a retry's if a retry's carry reached it). ``pushed``: a carry of the trial reached
-    the push (a trial whose object was never lifted has none); ``above_push``: pushed, and that friction exceeds the push's
-    ``push_force_n``. A table without ``push_grip_force_n`` (results stored before it was
-    recorded) uses the peak grip over the whole pickup instead, an upper bound on the grip at
-    the push (``grip_at``: which one). Trials of objects outside the hand's reach are left
-    out."""
+    the push (a trial whose object was never lifted has none); ``above_push``: pushed, and
+    that friction exceeds the push's ``push_force_n``. A table without ``push_grip_force_n``
+    (results stored before it was recorded) uses the peak grip over the whole pickup instead,
+    an upper bound on the grip at the push (``grip_at``: which one). Trials of objects outside
+    the hand's reach are left out."""
     t = within_reach(faults[faults.fault == "push"]).copy()
     if "push_grip_force_n" in t:
         grip, t["grip_at"] = t.push_grip_force_n.astype(float), "push"

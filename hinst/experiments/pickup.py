@@ -183,7 +183,7 @@ class PickupResult:
     peak_dent_m: float = 0.0  # the deepest a fingertip pressed into the object
     crush_force_n: float | None = None  # the object's damage limit (for the squeeze ratio)
     # the push fault: the hand's summed normal force on the object in the tick before the shove
-    # (the last attempt's push; None if no carry reached it)
+    # (the trial's last push, a retry's if a retry's carry reached it; None if no carry did)
     push_grip_force_n: float | None = None
 
     @property

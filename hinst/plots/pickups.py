@@ -206,35 +206,42 @@ def fig_held_out_batches(by_batch: pd.DataFrame, batches):
     ``batches``: the :class:`hinst.held_out.HeldOutBatch` list, for each batch's date)."""
     written = {b.name: b.written for b in batches}
     controllers = [c for c in ("hinst", "fixed") if c in by_batch]
-    fig, ax = plt.subplots(figsize=(7, 3.2))
+    fig, ax = plt.subplots(figsize=(9, 3.6))
     x = np.arange(len(by_batch))
     width = 0.8 / max(1, len(controllers))
     for i, ctrl in enumerate(controllers):
         p = 100 * by_batch[ctrl].to_numpy(float)
-        err = 100 * np.abs(
-            np.vstack(
-                [by_batch[ctrl] - by_batch[f"{ctrl} lo"], by_batch[f"{ctrl} hi"] - by_batch[ctrl]]
-            )
-        )
+        lo = np.clip(by_batch[ctrl] - by_batch[f"{ctrl} lo"], 0, None)
+        hi = np.clip(by_batch[f"{ctrl} hi"] - by_batch[ctrl], 0, None)
         pos = x + (i - (len(controllers) - 1) / 2) * width
-        ax.bar(pos, p, width, yerr=err, capsize=3, color=CONTROLLER_COLORS[ctrl], label=ctrl)
-        for xi, pi, n in zip(pos, p, by_batch[f"{ctrl} trials"], strict=True):
+        ax.bar(pos, p, width, color=CONTROLLER_COLORS[ctrl], label=ctrl)
+        ax.errorbar(pos, p, yerr=100 * np.vstack([lo, hi]), fmt="none", ecolor="k", capsize=3)
+        tops = p + 100 * hi.to_numpy(float)
+        for xi, pi, top, n in zip(pos, p, tops, by_batch[f"{ctrl} trials"], strict=True):
             if np.isnan(pi):
                 continue
+            inside = pi >= 15  # the label inside the bar, else above its interval
             ax.text(
-                xi, 2, f"{pi:.0f} %\n{int(n)}", ha="center", va="bottom", fontsize=7, color="white"
+                xi,
+                2 if inside else top + 2,
+                f"{pi:.0f} %\n{int(n)}",
+                ha="center",
+                va="bottom",
+                fontsize=7,
+                color="white" if inside else "k",
             )
     ax.set_xticks(
         x,
         [
-            f"batch {b}\n{written.get(b, '')}, {int(o)} objects"
+            f"batch {b}\n{written.get(b, '')}\n{int(o)} objects"
             for b, o in zip(by_batch.index, by_batch.objects, strict=True)
         ],
+        fontsize=8,
     )
     ax.set_ylim(0, 105)
     ax.set_ylabel("success within reach (%)")
-    ax.set_title("held-out objects, by the batch they were written in")
-    ax.legend(fontsize=8, loc="lower right")
+    ax.set_title("held-out objects, by the batch they were written in (trials under each share)")
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
     return fig
 
