@@ -38,8 +38,8 @@ batches:
   - name: "5"
     written: "2026-12-18"
     first_run: >-
-      the full reproduction at the commit that added the batch (notebook 04), after the side
-      wrap's reach rule, with no change to the code after it
+      the full reproduction at 6210bf4, the commit that added the batch (notebook 04), after
+      the side wrap's reach rule, with no change to the code after it
     note: Not looked at since.
     objects: [deodorant_spray, juggling_ball, ketchup_bottle, kiwi_fruit, matchbox, puzzle_cube,
               sticky_note_pad, tealight_candle, wooden_block, yogurt_pot]
