@@ -38,7 +38,11 @@ _ROW = '  - {{name: "{n}", written: "2026-12-18", first_run: x, note: y, objects
 @pytest.mark.parametrize(
     ("rows", "field", "says"),
     [
-        (_ROW.format(n=1, o="[a, b]") + _ROW.format(n=2, o="[b, c]"), "batches[1].objects", "b"),
+        (
+            _ROW.format(n=1, o="[a, b]") + _ROW.format(n=2, o="[b, c]"),
+            "batches[1].objects",
+            "'b' is already in batch 1",
+        ),
         (_ROW.format(n=1, o="[a, b, c, d]"), "objects", "not in the held-out objects: d"),
         (_ROW.format(n=1, o="[a, b]"), "objects", "in no batch (add them to one): c"),
         ('  - {name: "1", objects: [a, b, c]}\n', "batches[0].written", "missing"),
