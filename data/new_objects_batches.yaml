@@ -43,3 +43,12 @@ batches:
     note: Not looked at since.
     objects: [deodorant_spray, juggling_ball, ketchup_bottle, kiwi_fruit, matchbox, puzzle_cube,
               sticky_note_pad, tealight_candle, wooden_block, yogurt_pot]
+  - name: "6"
+    written: "2026-12-18"
+    first_run: >-
+      the full reproduction at the commit after the one that added the batch (notebook 04):
+      the thumb held at the touch for a box pinched from above (GraspConfig.box_thumb_at_touch),
+      found on the fourth and fifth batches' low boxes before this batch was written
+    note: Not looked at since.
+    objects: [battery_9v, bread_roll, d_battery, glass_marble, grapefruit, passport,
+              rolled_socks, tablet, tomato_tin, wine_cork]
