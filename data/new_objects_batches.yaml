@@ -17,7 +17,9 @@ batches:
   - name: "2"
     written: "2026-12-17"
     first_run: the full reproduction, with no change to the code after it
-    note: Some were traced since (the soap bar).
+    note: >-
+      Some were traced since (the soap bar); the soap bar was among the low wide boxes the
+      thumb-at-touch rule was found on (GraspConfig.box_thumb_at_touch).
     objects: [glue_stick, paperback_book, plush_toy, soap_bar, tv_remote, walnut,
               water_bottle_500ml]
   - name: "3"
@@ -32,7 +34,9 @@ batches:
       where the batch was committed (every study of the older objects equal trial by trial)
     note: >-
       After the first run the deck of cards and the lip balm (0 of 10 each) were traced; the
-      side wrap's reach rule (GraspConfig.wrap_max_reach_miss_m) was found on the lip balm.
+      side wrap's reach rule (GraspConfig.wrap_max_reach_miss_m) was found on the lip balm, and
+      the thumb-at-touch rule for a box pinched from above (GraspConfig.box_thumb_at_touch) on
+      the deck of cards and the hockey puck (with the fifth batch's matchbox and tealight).
     objects: [cd_case, deck_of_cards, dice_16mm, golf_ball, hockey_puck, lip_balm, shampoo_bottle,
               stress_ball, toilet_roll, tuna_can, wallet]
   - name: "5"
@@ -40,7 +44,10 @@ batches:
     first_run: >-
       the full reproduction at 6210bf4, the commit that added the batch (notebook 04), after
       the side wrap's reach rule, with no change to the code after it
-    note: Not looked at since.
+    note: >-
+      The matchbox was traced after the first run, and the thumb-at-touch rule for a box
+      pinched from above (GraspConfig.box_thumb_at_touch) was found on it, the tealight and the
+      puzzle cube, with the fourth batch's low boxes.
     objects: [deodorant_spray, juggling_ball, ketchup_bottle, kiwi_fruit, matchbox, puzzle_cube,
               sticky_note_pad, tealight_candle, wooden_block, yogurt_pot]
   - name: "6"

@@ -94,6 +94,9 @@ class GraspConfig:
     # an option, off by default (see hold_posture_at_touch): the close target keeps the stiffly
     # held posture joints where they are at the touch, so that only the grip gain squeezes
     posture_at_touch: bool = False
+    # the same for a box pinched from above (flat-topped as seen), the rule's default (see
+    # _thumb_held_at_touch); False: every pinch closes with the thumb's full push
+    box_thumb_at_touch: bool = True
     # the rule (see grasp_kind)
     small_width_m: float = 0.035  # narrower than this: a fingertip pinch
     pinch_max_width_m: float = 0.085  # wider than this across: a wrap
@@ -159,6 +162,9 @@ class Grasp:
     # this angle about the vertical through this point (the pinch centre), then the palm moves
     # to ``push_to_m``; None: not a drag
     drag: tuple[tuple[float, float, float], float] | None = None
+    # the close holds the thumb's posture joints where they are at the touch (see
+    # hold_posture_at_touch); False: they push on to the closed posture
+    thumb_at_touch: bool = False
 
     def palm_backed_off(self, distance_m: float) -> np.ndarray:
         """The palm ``distance_m`` back along the approach direction (start of the approach)."""
@@ -171,6 +177,7 @@ class Grasp:
             "shape_class": self.shape_class,
             "perceived_extents_m": [round(float(v), 4) for v in self.perceived_extents_m],
             "from_side": self.side,
+            "thumb_held_at_touch": self.thumb_at_touch,
             "fingers_used": [
                 n
                 for n, used in zip(
@@ -250,7 +257,8 @@ def hold_posture_at_touch(
 ) -> tuple[float, ...]:
     """The close target with the posture joints where they are when the fingertips touch the
     object (half as wide as ``half_width_m`` across the squeeze axis; the pinch posture at that
-    span): an option (``GraspConfig.posture_at_touch``), not used by the studies.
+    span): the rule's close for a box pinched from above (:func:`_thumb_held_at_touch`), and an
+    option for every grasp (``GraspConfig.posture_at_touch``, not used by the studies).
 
     The posture joints are held by a stiff servo whatever the grip gain, and the thumb closes
     partly with two of them: between the touch and the fingertips meeting on the axis its j12
@@ -263,7 +271,9 @@ def hold_posture_at_touch(
     turned over in the hand), but the catalog fell to 73.7 % (445 trials; the wrapped can,
     metal bottle and hand-soap bottle 0 of 10, the grape 2 of 10: the stiff push is what holds
     them today). Making j13 flex with the grip gain instead gave 89.0 % (365 trials) at a
-    third of the thumb's gain: the thumb needs a rule of its own."""
+    third of the thumb's gain: the thumb needs a rule of its own. Held for a box pinched from
+    above alone, it lost no catalog trial and won the low wide boxes (see
+    :func:`_thumb_held_at_touch`)."""
     touch_mm = round(2 * (half_width_m + TIP_RADIUS_M) * 1000)
     q_touch, _ = _posture(touch_mm, depth_mm, spread_mm, False)
     q = list(q_close)
@@ -557,7 +567,9 @@ def _stick_edge_grasp(view: Located, c: GraspConfig, firmer: bool = False) -> Gr
     overhang = (front_x - c.table_half_m) / ca if aligned else 0.0  # along the axis
     extents = tuple(float(v) for v in view.extents_m)
     if not aligned or overhang < wanted - 0.01:
-        g = _grasp_of_kind(view, c, "pinch")
+        # the drag presses the stick into the table: the thumb's full push (the pencil, seen
+        # flat-topped, slipped out of a pinch held at the touch)
+        g = _grasp_of_kind(view, c, "pinch", thumb_push=True)
         centre = np.array([x, y, g.contact_height_m])
         turned = pivoted(np.array(g.palm_position_m), centre, (0.0, 0.0, 1.0), -yaw)
         # once turned, its front end is at x + length / 2: on to where the push would put it
@@ -630,10 +642,17 @@ def _centred_on_the_opening(q_open, z_mid: float, half_open_m: float) -> float:
     return z_mid
 
 
-def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool = False) -> Grasp:
+def choose_grasp(
+    view: Located,
+    config: GraspConfig | None = None,
+    firmer: bool = False,
+    thumb_push: bool = False,
+) -> Grasp:
     """Plan the grasp for the object the camera located (``view``), by :func:`grasp_kind`. A flat
     object's first grasp is the push to the table's edge (``push_to_m`` set); once it overhangs,
-    the pinch of the overhang."""
+    the pinch of the overhang. ``thumb_push``: a box pinched from above closes with the thumb's
+    full push, not held at the touch (:func:`_thumb_held_at_touch`; the pickup's last try after
+    a pinch held so, :class:`hinst.experiments.pickup.PickupEpisode`)."""
     c = config or GraspConfig()
     kind = grasp_kind(view, c, firmer)
     if kind == "wrap":
@@ -651,11 +670,30 @@ def choose_grasp(view: Located, config: GraspConfig | None = None, firmer: bool 
             round(span * 1000), round(c.tip_depth_m * 1000), round(c.finger_spread_m * 1000), False
         )
         return _edge_grasp(view, c, q_open, firmer)
-    return _grasp_of_kind(view, c, kind)
+    return _grasp_of_kind(view, c, kind, thumb_push)
 
 
-def _grasp_of_kind(view: Located, c: GraspConfig, kind: str) -> Grasp:
-    """A pinch, fingertip pinch or wrap of the object where it lies (see :func:`choose_grasp`)."""
+def _thumb_held_at_touch(view: Located, c: GraspConfig, kind: str, side: bool) -> bool:
+    """Whether the close holds the posture joints where they are at the touch
+    (:func:`hold_posture_at_touch`): for a box pinched from above (a ``pinch``, palm down, of a
+    lump or cup the camera sees flat-topped), unless ``GraspConfig.box_thumb_at_touch`` is off.
+
+    With the stiff close the thumb, driven by its posture joints, presses a box several times
+    harder than the fingers opposite (``benchmarks/opposition.py``): it shoves the box along the
+    table into them (a deck of cards 3 cm) and, in the lift, the fingers' contacts slide down
+    its face while the thumb's stays near the top; the box turns about the fingers' row and
+    falls out. That lost the low wide boxes: a deck of cards, a matchbox, a tealight, a hockey
+    puck, a bar of soap. Held at the touch, the thumb squeezes with its grip gain. A round lump
+    (a carrot, a mango, a pencil the camera sees round) keeps the stiff close: its contacts lean,
+    and the thumb's push is what holds it; so does the side pinch of a cup and every wrap (the
+    can, the bottles: :func:`hold_posture_at_touch`)."""
+    box_from_above = kind == "pinch" and not side and view.flat_top
+    return c.posture_at_touch or (c.box_thumb_at_touch and box_from_above)
+
+
+def _grasp_of_kind(view: Located, c: GraspConfig, kind: str, thumb_push: bool = False) -> Grasp:
+    """A pinch, fingertip pinch or wrap of the object where it lies (see :func:`choose_grasp`);
+    ``thumb_push``: never hold the thumb at the touch (a stick's drag, the last try)."""
     length, width, height = view.extents_m
     x, y = view.position_world_m[0], view.position_world_m[1]
     squeeze_yaw = view.yaw_rad + math.pi / 2  # across the width (the narrow horizontal extent)
@@ -693,7 +731,8 @@ def _grasp_of_kind(view: Located, c: GraspConfig, kind: str) -> Grasp:
         joins = (True, True, True, True)
     else:
         joins = _fingers_that_reach(view, side, z_contact, c)
-    if c.posture_at_touch:
+    at_touch = not thumb_push and _thumb_held_at_touch(view, c, kind, side)
+    if at_touch:
         q_close = hold_posture_at_touch(q_close, half, depth_mm, spread_mm)
     # a finger that does not take part keeps its pre-shape
     q_close = _unused_fingers_open(q_open, q_close, joins)
@@ -721,4 +760,5 @@ def _grasp_of_kind(view: Located, c: GraspConfig, kind: str) -> Grasp:
         perceived_extents_m=(float(length), float(width), float(height)),
         side=side,
         q_release=q_release,
+        thumb_at_touch=at_touch,
     )

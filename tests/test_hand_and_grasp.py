@@ -263,13 +263,16 @@ def test_a_retry_chooses_a_firmer_grasp():
     assert grasp_kind(ball) == "pinch" and grasp_kind(ball, firmer=True) == "pinch"
 
 
-def test_the_posture_at_touch_option_holds_only_the_stiff_joints_where_the_fingertips_touch():
+def test_a_box_pinched_from_above_holds_only_the_stiff_joints_where_the_fingertips_touch():
     from hinst.grasp import POSTURE_JOINTS, GraspConfig, choose_grasp
     from hinst.hand_model import POSTURE_JOINT
 
-    bar = view(0.09, 0.06, 0.034)
-    plain = choose_grasp(bar)
-    held = choose_grasp(bar, GraspConfig(posture_at_touch=True))
+    bar = view(0.09, 0.06, 0.034)  # a bar of soap, flat-topped as seen
+    plain = choose_grasp(bar, GraspConfig(box_thumb_at_touch=False))
+    held = choose_grasp(bar)
+    assert held.kind == "pinch" and not held.side
+    assert held.thumb_at_touch and not plain.thumb_at_touch
+    assert choose_grasp(bar, GraspConfig(posture_at_touch=True)).q_close == held.q_close
     assert POSTURE_JOINTS == (0, 4, 8, 12, 13) and sum(POSTURE_JOINT) == 5
     moved = [i for i in range(16) if abs(plain.q_close[i] - held.q_close[i]) > 1e-9]
     # the thumb's stiff joints turn on past the touch in the plain close target; held, they
@@ -279,6 +282,40 @@ def test_the_posture_at_touch_option_holds_only_the_stiff_joints_where_the_finge
     # the thumb's j12 and j13 would turn 0.25 rad or more past the touch of a 6 cm bar
     assert abs(plain.q_close[12] - held.q_close[12]) > 0.2
     assert abs(plain.q_close[13] - held.q_close[13]) > 0.2
+    # the last try's thumb_push closes the same pinch with the thumb's full push
+    pushed = choose_grasp(bar, thumb_push=True)
+    assert not pushed.thumb_at_touch and pushed.q_close == plain.q_close
+    assert held.to_json()["thumb_held_at_touch"] is True
+
+
+@pytest.mark.parametrize(
+    ("what", "seen", "firmer"),
+    [
+        ("a round lump (a mango)", view(0.09, 0.07, 0.07, flat_top=False), False),
+        ("a cup, from the side", view(0.08, 0.08, 0.1, shape="cup", round_=True), False),
+        ("a wrap from above (gloves)", view(0.2, 0.1, 0.03), False),
+        ("a fingertip pinch (a die)", view(0.016, 0.016, 0.016), False),
+        ("the retry's wrap of a box", view(0.09, 0.06, 0.034), True),
+    ],
+)
+def test_only_a_box_pinched_from_above_holds_the_thumb_at_the_touch(what, seen, firmer):
+    from hinst.grasp import GraspConfig
+
+    g = choose_grasp(seen, firmer=firmer)
+    assert not g.thumb_at_touch, what
+    # and its close is the one the rule without it plans
+    assert g.q_close == choose_grasp(seen, GraspConfig(box_thumb_at_touch=False), firmer).q_close
+
+
+def test_a_sticks_drag_keeps_the_thumbs_push():
+    # a pencil the camera saw flat-topped: the drag from above presses it into the table
+    from hinst.grasp import GraspConfig
+
+    c = GraspConfig()
+    pencil = view(0.19, 0.012, 0.012, yaw=0.7)
+    g = choose_grasp(pencil, c)
+    assert g.kind == "edge" and g.drag is not None and not g.thumb_at_touch
+    assert g.q_close == choose_grasp(pencil, GraspConfig(box_thumb_at_touch=False)).q_close
 
 
 def test_a_wrap_from_the_side_closes_on_a_round_objects_far_half_and_pulls_into_the_palm():

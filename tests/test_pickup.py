@@ -630,3 +630,40 @@ def test_the_push_fault_records_the_grip_the_shove_met(catalog):
     assert pushed.to_dict()["push_grip_force_n"] == pushed.push_grip_force_n
     calm = PickupEpisode(catalog["can"], make_controller("hinst"), seed=0).run()
     assert calm.push_grip_force_n is None
+
+
+@pytest.mark.parametrize(
+    ("shape", "size_m", "kinds", "held"),
+    [
+        # a bar of soap: a box pinched from above with the thumb held at the touch; the retry's
+        # wrap; the last try the first pinch with the thumb's full push
+        ("box", [0.09, 0.06, 0.03], ["pinch", "wrap", "pinch"], [True, False, False]),
+        # an orange: a round lump keeps the thumb's push, and both retries the firmer wrap
+        ("sphere", [0.037], ["pinch", "wrap", "wrap"], [False, False, False]),
+    ],
+)
+def test_the_last_try_after_a_box_pinch_held_at_the_touch_closes_with_the_thumbs_push(
+    monkeypatch, shape, size_m, kinds, held
+):
+    from hinst.experiments.pickup import PickupEpisode, TryRecord
+
+    spec = object_from_dict(
+        {"name": "box", "shape": shape, "size_m": size_m, "mass_kg": 0.1, "friction": 0.5}
+    )
+    ep = PickupEpisode(spec, make_controller("hinst"), seed=0)
+    tried = []
+
+    def fails(grasp):  # every try fails as the robot would see it: nothing in the hand
+        tried.append(grasp)
+        return TryRecord(0.1, "not_lifted", True, "lift", 0.0, 0.0)
+
+    monkeypatch.setattr(ep, "_attempt", fails)
+    for step in ("_over", "_reapproach"):  # the hand still moves out of the camera's view
+        monkeypatch.setattr(ep, step, lambda *args, **kwargs: None)
+    try:
+        result = ep.run()
+    finally:
+        ep.world.close()
+    assert [g.kind for g in tried] == kinds
+    assert [g.thumb_at_touch for g in tried] == held
+    assert result.retries == 2 and not result.success

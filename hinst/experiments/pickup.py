@@ -376,8 +376,13 @@ class PickupEpisode(Episode):
 
     def _attempts(self, grasp: Grasp) -> list[TryRecord]:
         """Attempt the task until it succeeds, fails unperceived, or the tries run out; after a
-        perceived failure the controller retries (Hinst: initial Kp and step +20 %)."""
+        perceived failure the controller retries (Hinst: initial Kp and step +20 %) with the
+        firmer grasp (:func:`hinst.grasp.grasp_kind`). If the first try pinched a box from above
+        with the thumb held at the touch, the last try closes that pinch with the thumb's full
+        push instead (:func:`hinst.grasp.choose_grasp`'s ``thumb_push``): each close holds boxes
+        the other drops (a thin long box slips out of the one held at the touch)."""
         tries: list[TryRecord] = []
+        first_at_touch = grasp.thumb_at_touch
         while True:
             record = self._attempt(grasp)
             tries.append(record)
@@ -391,8 +396,11 @@ class PickupEpisode(Episode):
             self.attempt += 1
             self._out_of_view()
             self._look_until_still()
-            try:  # a firmer grasp kind may serve better
-                grasp = self._choose_grasp(firmer=True, last_view_if_hidden=False)
+            push = first_at_touch and len(tries) + 1 == self.config.max_tries
+            try:  # a firmer grasp kind may serve better, or the thumb's push (see above)
+                grasp = self._choose_grasp(
+                    firmer=not push, thumb_push=push, last_view_if_hidden=False
+                )
             except LocateError:
                 # the hand is out of the camera's way and the object is not on the table in
                 # view (it fell off while the hand backed away): nothing to retry on
@@ -454,7 +462,9 @@ class PickupEpisode(Episode):
             if math.hypot(a[0] - b[0], a[1] - b[1]) <= c.still_tolerance_m:
                 return
 
-    def _choose_grasp(self, firmer: bool = False, last_view_if_hidden: bool = True) -> Grasp:
+    def _choose_grasp(
+        self, firmer: bool = False, last_view_if_hidden: bool = True, thumb_push: bool = False
+    ) -> Grasp:
         """The grasp for what the camera sees now; if the object is hidden, the grasp for the
         last view (``last_view_if_hidden``, when there is one) or :class:`LocateError`."""
         try:
@@ -462,7 +472,7 @@ class PickupEpisode(Episode):
         except LocateError:
             if not last_view_if_hidden or getattr(self, "view", None) is None:
                 raise
-        return choose_grasp(self.view, self.config.grasp, firmer=firmer)
+        return choose_grasp(self.view, self.config.grasp, firmer=firmer, thumb_push=thumb_push)
 
     # -- the tick (see hinst.experiments.episode) --------------------------------------------
     def reading(self, phase, pressure_v, interface_v) -> TactileReading:
