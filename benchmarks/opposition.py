@@ -11,11 +11,13 @@ For each grasp, an immovable box (a fixed body, so neither side can shove it) of
 planned by the grasp rule from a camera-like view of it (``hinst.grasp.choose_grasp``); the hand
 closes on it with grip gain ``--kp`` for ``--hold-s`` and the fingertip pads' mean normal forces
 over the last half of the hold are read. Prints, per close target and thumb factor, the thumb's
-push against the fingers' together (their ratio: 1 = balanced). The close targets: the studies'
-(the fingertips meeting on the squeeze axis), and the option ``GraspConfig.posture_at_touch``
-(the same, with the stiffly held posture joints kept where they are at the touch: the thumb's
-j12 and j13 otherwise turn on 0.25-0.6 rad at 4-10 cm across, and push with the stiff servo
-whatever the grip gain). No object is tuned; nothing is stored.
+push against the fingers' together (their ratio: 1 = balanced). The close targets: 'meet', the
+fingertips meeting on the squeeze axis (the studies' close for a round lump, a cup from the side,
+a fingertip pinch and every wrap), and 'touch', the same with the stiffly held posture joints
+kept where they are at the touch (the thumb's j12 and j13 otherwise turn on 0.25-0.6 rad at
+4-10 cm across, and push with the stiff servo whatever the grip gain): the studies' close for a
+box pinched from above (``GraspConfig.box_thumb_at_touch``) and, for every grasp, the option
+``GraspConfig.posture_at_touch``. No object is tuned; nothing is stored.
 
 Usage: python benchmarks/opposition.py [--widths 0.02,0.04,0.06,0.08] [--factors 1,2,3]
        [--kp 0.2] [--hold-s 1.0]
@@ -54,7 +56,8 @@ def measure(
         top_z_m=height_m,
         flat_top=True,
     )
-    grasp = choose_grasp(view, GraspConfig(posture_at_touch=posture_at_touch))
+    c = GraspConfig(posture_at_touch=posture_at_touch, box_thumb_at_touch=posture_at_touch)
+    grasp = choose_grasp(view, c)
     with World() as w:
         box = w.add_box((length_m / 2, width_m / 2, height_m / 2), (0.0, 0.0, height_m / 2))
         hand = SimHand(
@@ -94,8 +97,9 @@ def main(argv=None) -> None:
     # 3.5 cm across and wider, the middle finger's pinch); both 5 cm tall
     shapes = [(0.09, w) for w in widths] + [(0.03, w) for w in widths if w <= 0.03]
     print(f"grip gain {a.kp} N m/rad, {a.hold_s} s; forces: the fingertip pads' mean normal force")
-    print("close target: 'meet' = the fingertips meeting on the squeeze axis (the studies'),")
-    print("'touch' = the same with the posture joints held where they touch (the option)")
+    print("close target: 'meet' = the fingertips meeting on the squeeze axis (the studies' for")
+    print("all but a box pinched from above), 'touch' = the same with the posture joints held")
+    print("where they touch (the studies' for a box pinched from above)")
     print("target  factor  kind       fingers  width_m  fingers_N  thumb_N  thumb/fingers")
     for at_touch in (False, True):
         for factor in factors:
