@@ -56,6 +56,9 @@ batches:
       the full reproduction at the commit after the one that added the batch (notebook 04):
       the thumb held at the touch for a box pinched from above (GraspConfig.box_thumb_at_touch),
       found on the fourth and fifth batches' low boxes before this batch was written
-    note: Not looked at since.
+    note: >-
+      After the first run the batch was run once more with that rule off (Hinst, 10 trials
+      each: the same outcomes but one D cell trial, lost without it) and the D cell was traced
+      (seed 0); no rule was found on it.
     objects: [battery_9v, bread_roll, d_battery, glass_marble, grapefruit, passport,
               rolled_socks, tablet, tomato_tin, wine_cork]
