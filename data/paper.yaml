@@ -104,7 +104,7 @@ rows:
     paper: (not in the paper)
     notebook: "04"
   - key: new_objects_by_batch
-    what: held-out objects within reach, batch by batch (data/new_objects_batches.yaml; the last batch first run after the code it tests and not looked at since), Hinst vs fixed
+    what: held-out objects within reach, batch by batch, in the code of the last full run (data/new_objects_batches.yaml says when each batch was written, how it was first run and what was looked at since), Hinst vs fixed
     paper: (not in the paper)
     notebook: "04"
   - key: new_objects_not_always
