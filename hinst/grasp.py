@@ -272,8 +272,8 @@ def hold_posture_at_touch(
     metal bottle and hand-soap bottle 0 of 10, the grape 2 of 10: the stiff push is what holds
     them today). Making j13 flex with the grip gain instead gave 89.0 % (365 trials) at a
     third of the thumb's gain: the thumb needs a rule of its own. Held for a box pinched from
-    above alone, it lost no catalog trial and won the low wide boxes (see
-    :func:`_thumb_held_at_touch`)."""
+    above alone, it changed no catalog trial's outcome for Hinst and won the held-out low wide
+    boxes (see :func:`_thumb_held_at_touch`)."""
     touch_mm = round(2 * (half_width_m + TIP_RADIUS_M) * 1000)
     q_touch, _ = _posture(touch_mm, depth_mm, spread_mm, False)
     q = list(q_close)
@@ -684,9 +684,9 @@ def _thumb_held_at_touch(view: Located, c: GraspConfig, kind: str, side: bool) -
     its face while the thumb's stays near the top; the box turns about the fingers' row and
     falls out. That lost the low wide boxes: a deck of cards, a matchbox, a tealight, a hockey
     puck, a bar of soap. Held at the touch, the thumb squeezes with its grip gain. A round lump
-    (a carrot, a mango, a pencil the camera sees round) keeps the stiff close: its contacts lean,
-    and the thumb's push is what holds it; so does the side pinch of a cup and every wrap (the
-    can, the bottles: :func:`hold_posture_at_touch`)."""
+    (a carrot, a mango) keeps the stiff close: its contacts lean, and the thumb's push is what
+    holds it; so do the side pinch of a cup, every wrap (the can, the bottles:
+    :func:`hold_posture_at_touch`) and a stick's drag (:func:`_stick_edge_grasp`)."""
     box_from_above = kind == "pinch" and not side and view.flat_top
     return c.posture_at_touch or (c.box_thumb_at_touch and box_from_above)
 
