@@ -648,7 +648,7 @@ def test_the_last_try_after_a_box_pinch_held_at_the_touch_closes_with_the_thumbs
     from hinst.experiments.pickup import PickupEpisode, TryRecord
 
     spec = object_from_dict(
-        {"name": "box", "shape": shape, "size_m": size_m, "mass_kg": 0.1, "friction": 0.5}
+        {"name": shape, "shape": shape, "size_m": size_m, "mass_kg": 0.1, "friction": 0.5}
     )
     ep = PickupEpisode(spec, make_controller("hinst"), seed=0)
     tried = []
