@@ -22,6 +22,10 @@ Rules (paper):
   taken the load (the object is pushed up in the fingers): touchdown, stop lowering.
 * Release: open gradually until every finger's pressure is back to baseline, then open fully.
 * Retry after a failure with the initial ``kp`` and the step raised by 20 % (:meth:`retry`).
+
+Not the paper's, off by default: ``carry_kp_factor`` multiplies the gain once, as the carry
+begins on a stable grasp (a firmer grasp for the transport; ``benchmarks/push_reaction.py``
+measures it against the push fault).
 """
 
 from __future__ import annotations
@@ -93,6 +97,9 @@ class HinstConfig:
     stable_time_s: float = 0.1
     tick_s: float = 0.02
     retry_gain: float = 1.2
+    # a firmer grasp for the transport: the gain is multiplied by this once, as the carry begins
+    # on a stable grasp (1 = the paper's instinct, which keeps the grip it found)
+    carry_kp_factor: float = 1.0
     closing_rate_per_s: float = 2.0  # finger closure ramp (0 -> 1 in 0.5 s)
     release_rate_per_s: float = 1.5  # closure reduction speed while releasing
     baseline_time_s: float = 0.2  # baseline pressure: mean over this long before contact
@@ -101,6 +108,10 @@ class HinstConfig:
     def __post_init__(self) -> None:
         if self.kp_initial_nm_per_rad <= 0 or self.kp_step_nm_per_rad <= 0:
             raise ValueError("HinstConfig: kp_initial and kp_step must be > 0 N m/rad")
+        if self.carry_kp_factor < 1:
+            raise ValueError(
+                f"HinstConfig: carry_kp_factor must be >= 1 (1 = off), got {self.carry_kp_factor}"
+            )
 
 
 class HinstController:
@@ -132,6 +143,7 @@ class HinstController:
         self._touched = False
         self._released = False
         self._touchdown = False
+        self._carrying = False
 
     def retry(self) -> None:
         """After a failure: raise the initial gain and the step by 20 %, then start again."""
@@ -187,6 +199,10 @@ class HinstController:
             return self._command(v, changes)
         if contact:
             self._touched = True
+        if phase is Phase.CARRY and not self._carrying:
+            self._carrying = True
+            if c.carry_kp_factor > 1 and self.state is GraspState.STABLE:
+                self.kp = min(self.kp * c.carry_kp_factor, c.kp_max_nm_per_rad)
         if not contact and self._touched:
             # pressure back to baseline on every finger
             self.state = GraspState.NO_CONTACT

@@ -104,6 +104,38 @@ def test_slip_in_stable_goes_unstable_and_raises_grip_at_once():
     assert s.log[-1].state is GraspState.STABLE and c.kp > kp0
 
 
+@pytest.mark.parametrize("factor", [1.0, 2.5])
+def test_a_carry_factor_firms_a_stable_grip_once_as_the_carry_begins(factor):
+    c = HinstController(THR, HinstConfig(carry_kp_factor=factor))
+    s = Script(c)
+    grasped(s)
+    s.run(Phase.LIFT, 10)
+    kp0 = c.kp
+    s.run(Phase.CARRY, 1)
+    assert c.kp == pytest.approx(kp0 * factor)
+    s.run(Phase.CARRY, 10)
+    s.run(Phase.HOLD, 5)
+    s.run(Phase.CARRY, 5)  # the lowering is transport too: no second raise
+    assert c.kp == pytest.approx(kp0 * factor)
+
+
+def test_a_carry_factor_does_not_firm_an_unstable_grip_or_the_next_attempts_before_carry():
+    c = HinstController(THR, HinstConfig(carry_kp_factor=2.0))
+    s = Script(c)
+    s.run(Phase.APPROACH, 25)
+    s.run(Phase.GRASP, 2, dp=0.01, di=0.02)  # touched, not yet stable
+    kp0 = c.kp
+    s.run(Phase.CARRY, 1, dp=0.01, di=0.02)
+    assert c.kp == pytest.approx(kp0 + c.kp_step)  # the unstable rule's step, not the factor
+    c.retry()
+    assert c.kp == pytest.approx(c.kp_initial)
+
+
+def test_a_carry_factor_below_one_is_refused_naming_the_field():
+    with pytest.raises(ValueError, match="carry_kp_factor must be >= 1"):
+        HinstConfig(carry_kp_factor=0.5)
+
+
 def test_unexpected_no_contact_while_carrying_fails_the_task():
     s = Script(HinstController(THR))
     grasped(s)
