@@ -77,6 +77,9 @@ class GraspConfig:
     clearance_m: float = 0.022  # pre-shape: fingertips this far outside the surface
     closed_span_m: float = 2 * TIP_RADIUS_M  # close target: fingertip centres this far apart
     finger_spread_m: float = 0.035  # index/ring tips at +-spread along the fingers' row
+    # a retry's pinch from above of a thing shorter than the row (see choose_grasp): the index
+    # and ring tips brought in to this far either side of the middle one, the pads side by side
+    narrow_spread_m: float = 2 * TIP_RADIUS_M
     palm_clearance_m: float = 0.03  # palm underside above the object top (knuckles dip below it)
     # fingertip centre above the table: the pads pass 0.5 mm over it, so a small round object
     # is held as near its equator as the 12 mm tips allow (a grape's centre is 11 mm up)
@@ -365,7 +368,8 @@ def grasp_kind(view: Located, config: GraspConfig | None = None, firmer: bool = 
     holds it nearer its centre of mass; a pinch or fingertip pinch becomes a wrap if
     the index and ring fingers reach the object from above (:func:`_row_reaches_from_above`,
     the pinch's own test of which fingers take part) and it is no narrower than
-    ``small_width_m``; otherwise the retry keeps the grasp and only grips harder."""
+    ``small_width_m``; otherwise the retry keeps the grasp and grips harder, with the fingers'
+    row brought in if that lets the index and ring fingers reach it (:func:`choose_grasp`)."""
     c = config or GraspConfig()
     if view.shape_class == "flat" or _pinched_only_at_the_edge(view, c) or is_a_stick(view, c):
         return "edge"
@@ -442,16 +446,17 @@ def _row_reaches_from_above(view: Located, c: GraspConfig) -> bool:
 
 
 def _fingers_that_reach(
-    view: Located, side: bool, z_contact: float, c: GraspConfig
+    view: Located, side: bool, z_contact: float, c: GraspConfig, spread_m: float | None = None
 ) -> tuple[bool, bool, bool, bool]:
     """Which of index, middle, ring, thumb meet the object (middle and thumb always do)."""
     margin = 0.5 * TIP_RADIUS_M
+    spread = c.finger_spread_m if spread_m is None else spread_m
     if side:  # hand y is vertical: index above, ring below the middle finger
         top = view.extents_m[2] - margin
-        index_ok = z_contact + c.finger_spread_m <= top
-        ring_ok = z_contact - c.finger_spread_m >= c.min_tip_height_m
+        index_ok = z_contact + spread <= top
+        ring_ok = z_contact - spread >= c.min_tip_height_m
     else:  # hand y is horizontal, across the squeeze axis
-        index_ok = ring_ok = c.finger_spread_m <= _half_depth_at(view, z_contact) + margin
+        index_ok = ring_ok = spread <= _half_depth_at(view, z_contact) + margin
     return (index_ok, True, ring_ok, True)
 
 
@@ -652,7 +657,17 @@ def choose_grasp(
     object's first grasp is the push to the table's edge (``push_to_m`` set); once it overhangs,
     the pinch of the overhang. ``thumb_push``: a box pinched from above closes with the thumb's
     full push, not held at the touch (:func:`_thumb_held_at_touch`; the pickup's last try after
-    a pinch held so, :class:`hinst.experiments.pickup.PickupEpisode`)."""
+    a pinch held so, :class:`hinst.experiments.pickup.PickupEpisode`).
+
+    A retry (``firmer``) of a pinch or fingertip pinch from above whose index and ring tips, at
+    ``finger_spread_m`` either side of the middle one, would miss the object (it is shorter
+    along the row than they are apart, with half a pad's margin) brings them in to
+    ``narrow_spread_m`` if they meet it there: a pinch of every finger. A standing D cell
+    (34 mm across, 140 g) slid down between the middle finger and the thumb in every try of
+    its first run (1 of 10 picked; traced, seed 0); with the row brought in, Hinst picked it
+    in 10 of 10 trials (seeds 0-9) and 8 of 10 (seeds 1000-1009), against 1 and 1 without.
+    The same probe lost one trial of 20 each of the eraser and the matchbox (low boxes the
+    narrow row's tips meet at their ends) and changed no catalog outcome."""
     c = config or GraspConfig()
     kind = grasp_kind(view, c, firmer)
     if kind == "wrap":
@@ -670,7 +685,14 @@ def choose_grasp(
             round(span * 1000), round(c.tip_depth_m * 1000), round(c.finger_spread_m * 1000), False
         )
         return _edge_grasp(view, c, q_open, firmer)
-    return _grasp_of_kind(view, c, kind, thumb_push)
+    spread = None  # the row's default spread
+    if firmer and kind in ("pinch", "fingertip") and not from_the_side(view, c):
+        z = _lump_contact_height(view, kind, c)
+        wide = _fingers_that_reach(view, False, z, c)
+        narrow = _fingers_that_reach(view, False, z, c, c.narrow_spread_m)
+        if not all(wide) and all(narrow):
+            spread, kind = c.narrow_spread_m, "pinch"
+    return _grasp_of_kind(view, c, kind, thumb_push, spread)
 
 
 def _thumb_held_at_touch(view: Located, c: GraspConfig, kind: str, side: bool) -> bool:
@@ -691,9 +713,17 @@ def _thumb_held_at_touch(view: Located, c: GraspConfig, kind: str, side: bool) -
     return c.posture_at_touch or (c.box_thumb_at_touch and box_from_above)
 
 
-def _grasp_of_kind(view: Located, c: GraspConfig, kind: str, thumb_push: bool = False) -> Grasp:
+def _grasp_of_kind(
+    view: Located,
+    c: GraspConfig,
+    kind: str,
+    thumb_push: bool = False,
+    spread_m: float | None = None,
+) -> Grasp:
     """A pinch, fingertip pinch or wrap of the object where it lies (see :func:`choose_grasp`);
-    ``thumb_push``: never hold the thumb at the touch (a stick's drag, the last try)."""
+    ``thumb_push``: never hold the thumb at the touch (a stick's drag, the last try);
+    ``spread_m``: the index and ring tips this far either side of the middle one along the
+    fingers' row (default ``finger_spread_m``)."""
     length, width, height = view.extents_m
     x, y = view.position_world_m[0], view.position_world_m[1]
     squeeze_yaw = view.yaw_rad + math.pi / 2  # across the width (the narrow horizontal extent)
@@ -712,7 +742,7 @@ def _grasp_of_kind(view: Located, c: GraspConfig, kind: str, thumb_push: bool = 
     far_side = kind == "wrap" and side and view.round_footprint  # a flat face gives no pull
     tip_x = depth + (c.wrap_far_side * half if far_side else 0.0)
     depth_mm = round(tip_x * 1000)
-    spread_mm = round(c.finger_spread_m * 1000)
+    spread_mm = round((c.finger_spread_m if spread_m is None else spread_m) * 1000)
     hooked = not side and kind != "wrap" and height - z_contact > c.hook_above_contact_m
     q_open, _ = _posture(round(open_span * 1000), depth_mm, spread_mm, hooked)
     q_close, err = _posture(max(round(c.closed_span_m * 1000), 0), depth_mm, spread_mm, False)
@@ -730,7 +760,7 @@ def _grasp_of_kind(view: Located, c: GraspConfig, kind: str, thumb_push: bool = 
     elif kind == "wrap":
         joins = (True, True, True, True)
     else:
-        joins = _fingers_that_reach(view, side, z_contact, c)
+        joins = _fingers_that_reach(view, side, z_contact, c, spread_m)
     at_touch = not thumb_push and _thumb_held_at_touch(view, c, kind, side)
     if at_touch:
         q_close = hold_posture_at_touch(q_close, half, depth_mm, spread_mm)

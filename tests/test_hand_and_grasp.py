@@ -263,6 +263,49 @@ def test_a_retry_chooses_a_firmer_grasp():
     assert grasp_kind(ball) == "pinch" and grasp_kind(ball, firmer=True) == "pinch"
 
 
+@pytest.mark.parametrize(
+    "seen",
+    [
+        view(0.0375, 0.0359, 0.065, round_=True),  # a standing D cell, as the camera saw it
+        view(0.037, 0.036, 0.041, flat_top=False),  # a 4 cm ball
+        view(0.05, 0.03, 0.03),  # a 5 x 3 x 3 cm box: a fingertip pinch at first
+    ],
+)
+def test_a_retry_brings_the_fingers_row_in_onto_a_thing_shorter_than_it(seen):
+    from hinst.grasp import GraspConfig
+    from hinst.hand_model import HandGeometry, forward_kinematics
+
+    c = GraspConfig()
+    first = choose_grasp(seen, c)
+    again = choose_grasp(seen, c, firmer=True)
+    assert first.kind in ("pinch", "fingertip") and not first.side
+    assert first.fingers_used == (False, True, False, True)  # the row's tips miss it
+    assert again.kind == "pinch" and not again.side
+    assert again.fingers_used == (True, True, True, True)
+    # the closed index and ring tips lie the narrow spread either side of the middle one
+    tips = forward_kinematics(HandGeometry(), np.array(again.q_close))
+    for k in (0, 2):
+        assert abs(tips[k, 1] - tips[1, 1]) == pytest.approx(c.narrow_spread_m, abs=2e-3)
+    tips = forward_kinematics(HandGeometry(), np.array(first.q_close))
+    assert abs(tips[0, 1] - tips[1, 1]) == pytest.approx(c.finger_spread_m, abs=2e-3)
+
+
+@pytest.mark.parametrize(
+    ("seen", "kind"),
+    [
+        (view(0.016, 0.016, 0.016, flat_top=False), "fingertip"),  # a marble: too short still
+        (view(0.09, 0.06, 0.034), "wrap"),  # a bar of soap: the row reaches, the retry wraps
+    ],
+)
+def test_a_retry_keeps_the_row_where_bringing_it_in_would_not_help(seen, kind):
+    from hinst.grasp import GraspConfig
+
+    again = choose_grasp(seen, GraspConfig(), firmer=True)
+    assert again.kind == kind
+    if kind == "fingertip":
+        assert again.fingers_used == (False, True, False, True)
+
+
 def test_a_box_pinched_from_above_holds_only_the_stiff_joints_where_the_fingertips_touch():
     from hinst.grasp import POSTURE_JOINTS, GraspConfig, choose_grasp
     from hinst.hand_model import POSTURE_JOINT
