@@ -59,6 +59,18 @@ batches:
     note: >-
       After the first run the batch was run once more with that rule off (Hinst, 10 trials
       each: the same outcomes but one D cell trial, lost without it) and the D cell was traced
-      (seed 0); no rule was found on it.
+      (seed 0); the rule that brings the fingers' row in for a retry's pinch of a thing
+      shorter than it (GraspConfig.narrow_spread_m) was found on the D cell. The glass marble
+      was traced too (its contacts above its equator; the grip's slow rise after a slip never
+      read as a positive change, so the arm never lifted); no rule was found on it.
     objects: [battery_9v, bread_roll, d_battery, glass_marble, grapefruit, passport,
               rolled_socks, tablet, tomato_tin, wine_cork]
+  - name: "7"
+    written: "2026-12-18"
+    first_run: >-
+      the full reproduction at the commit after the one that added the batch (notebook 04),
+      after the narrow-row retry rule (GraspConfig.narrow_spread_m) found on the sixth batch's
+      D cell
+    note: Not looked at before its first run.
+    objects: [avocado, butter_block, c_battery, cork_coaster, lego_brick, lemon, marshmallow,
+              soda_can, squash_ball, wooden_ruler]
