@@ -68,9 +68,9 @@ batches:
   - name: "7"
     written: "2026-12-18"
     first_run: >-
-      the full reproduction at the commit after the one that added the batch (notebook 04),
-      after the narrow-row retry rule (GraspConfig.narrow_spread_m) found on the sixth batch's
-      D cell
-    note: Not looked at before its first run.
+      the full reproduction at e703491, the commit that added the batch (notebook 04; the run
+      committed as 8266a19), after the narrow-row retry rule (GraspConfig.narrow_spread_m)
+      found on the sixth batch's D cell, with no change to the code after it
+    note: Not looked at before or since its first run.
     objects: [avocado, butter_block, c_battery, cork_coaster, lego_brick, lemon, marshmallow,
               soda_can, squash_ball, wooden_ruler]
