@@ -71,6 +71,11 @@ batches:
       the full reproduction at e703491, the commit that added the batch (notebook 04; the run
       committed as 8266a19), after the narrow-row retry rule (GraspConfig.narrow_spread_m)
       found on the sixth batch's D cell, with no change to the code after it
-    note: Not looked at before or since its first run.
+    note: >-
+      Not looked at before its first run. After it, the grasps planned for one seed each of the
+      wooden ruler, the LEGO brick, the marshmallow and the cork coaster were printed with what
+      the camera saw (no trace, no rule): the ruler, 6 mm thick, is seen 10 mm tall, so not
+      flat, and is pinched from above with the fingertips' centres 12.5 mm up, over its top;
+      the LEGO brick (11.4 mm) likewise.
     objects: [avocado, butter_block, c_battery, cork_coaster, lego_brick, lemon, marshmallow,
               soda_can, squash_ball, wooden_ruler]
