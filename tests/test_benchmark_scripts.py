@@ -1,0 +1,44 @@
+"""The benchmark scripts explain themselves and refuse bad options by name (no simulation)."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
+SCRIPTS = sorted(BENCHMARKS.glob("*.py"))
+
+
+def run_script(script: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, str(script), *args], capture_output=True, text=True, timeout=120
+    )
+
+
+def test_there_are_benchmark_scripts():
+    assert len(SCRIPTS) >= 9 and BENCHMARKS / "push_reaction.py" in SCRIPTS
+
+
+@pytest.mark.parametrize("script", SCRIPTS, ids=lambda p: p.stem)
+def test_every_benchmark_script_has_a_help(script):
+    out = run_script(script, "--help")
+    assert out.returncode == 0, out.stderr
+    assert "usage:" in out.stdout and len(out.stdout.splitlines()) > 5
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("--carry-factors", "0.5"), "--carry-factors must each be >= 1"),
+        (("--carry-factors", "two"), "--carry-factors: comma-separated numbers, got 'two'"),
+        (("--jumps", "5,x"), "--jumps: comma-separated whole numbers, got '5,x'"),
+        (("--jumps", "-1"), "--jumps must be >= 0"),
+    ],
+)
+def test_the_push_reaction_script_refuses_bad_options_by_name(args, message):
+    out = run_script(BENCHMARKS / "push_reaction.py", *args)
+    assert out.returncode == 2
+    assert message in out.stderr
