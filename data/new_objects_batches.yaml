@@ -69,7 +69,7 @@ batches:
     written: "2026-12-18"
     first_run: >-
       the full reproduction at e703491, the commit that added the batch (notebook 04; the run
-      committed as 8266a19), after the narrow-row retry rule (GraspConfig.narrow_spread_m)
+      committed as 029d0e7), after the narrow-row retry rule (GraspConfig.narrow_spread_m)
       found on the sixth batch's D cell, with no change to the code after it
     note: >-
       Not looked at before its first run. After it, the grasps planned for one seed each of the
