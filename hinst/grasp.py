@@ -438,11 +438,14 @@ def _lump_contact_height(view: Located, kind: str, c: GraspConfig) -> float:
     return max(z, c.min_tip_height_m)
 
 
-def _row_reaches_from_above(view: Located, c: GraspConfig) -> bool:
-    """Whether the index and ring fingers, either side of the middle one along the fingers'
-    row, would meet the object in a wrap from above (see :func:`_fingers_that_reach`)."""
-    z = _lump_contact_height(view, "wrap", c)
-    return all(_fingers_that_reach(view, False, z, c))
+def _row_reaches_from_above(
+    view: Located, c: GraspConfig, kind: str = "wrap", spread_m: float | None = None
+) -> bool:
+    """Whether the index and ring fingers, ``spread_m`` (default ``finger_spread_m``) either
+    side of the middle one along the fingers' row, would meet the object in a ``kind`` grasp
+    from above (see :func:`_fingers_that_reach`)."""
+    z = _lump_contact_height(view, kind, c)
+    return all(_fingers_that_reach(view, False, z, c, spread_m))
 
 
 def _fingers_that_reach(
@@ -687,10 +690,8 @@ def choose_grasp(
         return _edge_grasp(view, c, q_open, firmer)
     spread = None  # the row's default spread
     if firmer and kind in ("pinch", "fingertip") and not from_the_side(view, c):
-        z = _lump_contact_height(view, kind, c)
-        wide = _fingers_that_reach(view, False, z, c)
-        narrow = _fingers_that_reach(view, False, z, c, c.narrow_spread_m)
-        if not all(wide) and all(narrow):
+        wide = _row_reaches_from_above(view, c, kind)
+        if not wide and _row_reaches_from_above(view, c, kind, c.narrow_spread_m):
             spread, kind = c.narrow_spread_m, "pinch"
     return _grasp_of_kind(view, c, kind, thumb_push, spread)
 
@@ -742,7 +743,8 @@ def _grasp_of_kind(
     far_side = kind == "wrap" and side and view.round_footprint  # a flat face gives no pull
     tip_x = depth + (c.wrap_far_side * half if far_side else 0.0)
     depth_mm = round(tip_x * 1000)
-    spread_mm = round((c.finger_spread_m if spread_m is None else spread_m) * 1000)
+    spread_m = c.finger_spread_m if spread_m is None else spread_m
+    spread_mm = round(spread_m * 1000)
     hooked = not side and kind != "wrap" and height - z_contact > c.hook_above_contact_m
     q_open, _ = _posture(round(open_span * 1000), depth_mm, spread_mm, hooked)
     q_close, err = _posture(max(round(c.closed_span_m * 1000), 0), depth_mm, spread_mm, False)
