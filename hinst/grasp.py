@@ -76,6 +76,9 @@ class GraspConfig:
     tip_depth_m: float = 0.08  # pinch: fingertip centres this far in front of the palm frame
     clearance_m: float = 0.022  # pre-shape: fingertips this far outside the surface
     closed_span_m: float = 2 * TIP_RADIUS_M  # close target: fingertip centres this far apart
+    # the edge pinch across a thin thing's thickness: its close target at least this far past
+    # the perceived touch (see _edge_close_span_m); 0: the pads touching, as for every pinch
+    edge_min_squeeze_m: float = 2 * TIP_RADIUS_M
     finger_spread_m: float = 0.035  # index/ring tips at +-spread along the fingers' row
     # a retry's pinch from above of a thing shorter than the row (see choose_grasp): the index
     # and ring tips brought in to this far either side of the middle one, the pads side by side
@@ -474,6 +477,23 @@ def half_extent_along_x(view: Located) -> float:
     return 0.5 * math.hypot(length * c, width * s)
 
 
+def _edge_close_span_m(thickness_m: float, c: GraspConfig) -> float:
+    """The fingertip-centre span of the edge pinch's close target across a flat thing
+    ``thickness_m`` thick (as seen): ``closed_span_m``, the pads touching, or, if that lies
+    less than ``edge_min_squeeze_m`` past the touch (the pads' centres ``thickness + 2 r``
+    apart), that far past it (the fingers' and thumb's targets overlap; the object stops them).
+
+    The grip is the gain times how far the joints are short of their targets (the paper's
+    "Control and Retry Strategy"), so with the pads-touching target a 5 mm thing is squeezed
+    with a fifth of the force a 24 mm one gets at the same gain: the cork coaster's touch faded
+    below the pressure threshold, the instinct read no contact and stopped raising the grip,
+    and 3 of 10 trials were not lifted. A target a pad's diameter past the touch (about the
+    squeeze the fingertip pinch gives a 22 mm grape) gives every thin thing at least that; a
+    thing thicker than 24 mm keeps the pads-touching target."""
+    touch = thickness_m + 2 * TIP_RADIUS_M
+    return max(min(c.closed_span_m, touch - c.edge_min_squeeze_m), 0.0)
+
+
 def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open, firmer: bool = False) -> Grasp:
     """The flat object's edge grasp: a push towards the table's +x edge while too little of it
     overhangs, then a pinch of the overhang with the squeeze axis vertical (fingers above, the
@@ -530,7 +550,10 @@ def _edge_grasp(view: Located, c: GraspConfig, q_pinch_open, firmer: bool = Fals
     z_mid = _z_mid(2 * (half + TIP_RADIUS_M))
     palm = target - R @ np.array([c.tip_depth_m, 0.0, z_mid])
     q_close, err = _posture(
-        round(c.closed_span_m * 1000), round(c.tip_depth_m * 1000), spread_mm, False
+        round(_edge_close_span_m(thickness, c) * 1000),
+        round(c.tip_depth_m * 1000),
+        spread_mm,
+        False,
     )
     if c.posture_at_touch:
         q_close = hold_posture_at_touch(q_close, half, round(c.tip_depth_m * 1000), spread_mm)

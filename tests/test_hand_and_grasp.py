@@ -459,6 +459,28 @@ def test_an_edge_grasp_retry_pushes_more_of_a_long_object_over_the_edge():
     assert choose_grasp(cable, c, firmer=True) == choose_grasp(cable, c)
 
 
+@pytest.mark.parametrize(("thickness_m", "span_m"), [(0.005, 0.005), (0.012, 0.012), (0.03, 0.024)])
+def test_the_edge_pinch_squeezes_a_thin_thing_a_pads_width_past_its_touch(thickness_m, span_m):
+    # the grip is the gain times how far the joints are short of their targets: with the pads
+    # touching as the target, a 5 mm cork coaster was squeezed 5 mm past the touch and its
+    # touch faded (3 of 10 not lifted); the target lies at least a pad's diameter past it
+    from hinst.grasp import GraspConfig
+    from hinst.hand_model import TIP_RADIUS_M, HandGeometry, forward_kinematics
+
+    c = GraspConfig()
+    overhang = 0.045
+    length = 0.12
+    seen = view(
+        length, 0.09, thickness_m, shape="flat", xy=(c.table_half_m + overhang - length / 2, 0.0)
+    )
+    g = choose_grasp(seen, c)
+    assert g.kind == "edge" and g.push_to_m is None  # the pinch of the overhang
+    tips = forward_kinematics(HandGeometry(), np.array(g.q_close))
+    span = tips[1, 2] - tips[3, 2]  # the middle finger's and the thumb's along the squeeze axis
+    assert span == pytest.approx(span_m, abs=0.0015)
+    assert thickness_m + 2 * TIP_RADIUS_M - span >= c.edge_min_squeeze_m - 0.0015  # past the touch
+
+
 @pytest.mark.parametrize(
     "seen",
     [
