@@ -42,3 +42,17 @@ def test_the_push_reaction_script_refuses_bad_options_by_name(args, message):
     out = run_script(BENCHMARKS / "push_reaction.py", *args)
     assert out.returncode == 2
     assert message in out.stderr
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("--squeeze-mm", "x"), "--squeeze-mm: comma-separated numbers of millimetres, got 'x'"),
+        (("--squeeze-mm", "0,60"), "--squeeze-mm must lie in 0..48 mm"),
+        (("--trials", "0"), "--trials be >= 1"),
+    ],
+)
+def test_the_edge_squeeze_script_refuses_bad_options_by_name(args, message):
+    out = run_script(BENCHMARKS / "edge_squeeze.py", *args)
+    assert out.returncode == 2
+    assert message in out.stderr
