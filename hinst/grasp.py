@@ -399,14 +399,29 @@ def is_a_stick(view: Located, config: GraspConfig | None = None) -> bool:
     24 degrees below horizontal and press it into the table instead of lifting it, inside a
     friction cone no wider (skin 1.0 x pen 0.45: 24 degrees). The camera cannot tell: it sees
     a pen 15 mm thick and flat-topped as often as round. So a stick is taken at the table's edge
-    (:func:`_stick_edge_grasp`)."""
+    (:func:`_stick_edge_grasp`).
+
+    So is a **strip**, a lump or flat thing as long, lower than a pad, wider than a stick but
+    so narrow that the edge rule's push would leave less than a pad's radius of it over the
+    edge (under 5.5 cm wide): the palm's push turns a long thing broadside, along the edge,
+    and it then overhangs by the rule's share of its width (a 30 cm ruler 3 cm wide: 2 mm; a
+    21 cm x 4.3 cm x 13 mm generated box: 7 mm), where the thumb's pad finds nothing to pinch
+    below it; from above, the fingertips meet its top edges with their centres at or over its
+    top. Dragged and turned like a stick, it overhangs along its length. The generated box was
+    picked in 0 of its 3 benchmark trials before the rule (pinched from above) and in 3 of 3
+    with it; the held-out ruler, dragged so, is lifted but not held (0 of 10 either way)."""
     c = config or GraspConfig()
     length, width, height = view.extents_m
     pad = 2 * TIP_RADIUS_M
+    stick = view.shape_class == "lump" and max(width, height) < pad
+    strip = (
+        view.shape_class in ("lump", "flat")
+        and height < pad
+        and _overhang_wanted(width, c) < TIP_RADIUS_M
+    )
     return (
         c.stick_edge
-        and view.shape_class == "lump"
-        and max(width, height) < pad
+        and (stick or strip)
         and _overhang_wanted(length, c) >= 2 * (TIP_RADIUS_M + 0.005)
     )
 

@@ -403,6 +403,31 @@ def test_letting_go_of_a_round_objects_far_half_the_tips_open_beyond_it():
     assert carton.q_release is None and pinch.q_release is None
 
 
+@pytest.mark.parametrize(
+    ("seen", "strip"),
+    [
+        (view(0.31, 0.035, 0.010, yaw=0.9, shape="flat"), True),  # a 30 cm ruler, as seen
+        (view(0.21, 0.045, 0.017, yaw=0.4), True),  # a 21 cm x 4.3 cm x 13 mm box, as seen
+        (view(0.15, 0.075, 0.008, yaw=0.4, shape="flat"), False),  # a phone: 2 cm overhang
+        (view(0.17, 0.045, 0.026, yaw=0.4), False),  # a remote: higher than a pad
+        (view(0.09, 0.035, 0.010, yaw=0.4, shape="flat"), False),  # too short to overhang
+    ],
+)
+def test_a_long_narrow_low_strip_is_dragged_to_the_edge_like_a_stick(seen, strip):
+    # pushed broadside by the palm, a strip overhangs by the rule's share of its width, too
+    # little for the thumb's pad below it: it is dragged and turned to overhang along its length
+    from hinst.grasp import GraspConfig, is_a_stick
+
+    c = GraspConfig()
+    assert is_a_stick(seen, c) is strip
+    first = choose_grasp(seen, c)
+    if strip:
+        assert first.kind == "edge" and first.drag is not None and first.push_to_m is not None
+    else:
+        assert first.drag is None
+    assert is_a_stick(seen, GraspConfig(stick_edge=False)) is False
+
+
 def test_a_stick_is_dragged_to_the_edge_turned_along_it_then_pinched_at_its_middle_height():
     # a pen as the camera sees it (14.3 cm, 15 mm thick, flat-topped as often as round), its
     # axis at 0.9 rad: a pinch from above at its centre turns it by -0.9 rad about the pinch
