@@ -76,6 +76,19 @@ batches:
       wooden ruler, the LEGO brick, the marshmallow and the cork coaster were printed with what
       the camera saw (no trace, no rule): the ruler, 6 mm thick, is seen 10 mm tall, so not
       flat, and is pinched from above with the fingertips' centres 12.5 mm up, over its top;
-      the LEGO brick (11.4 mm) likewise.
+      the LEGO brick (11.4 mm) likewise. Later the cork coaster was traced (seed 1: in the edge
+      pinch of its 5 mm the touch faded below the pressure threshold) and the ruler's plans
+      printed again (pushed broadside, 2 mm of its width overhangs); two rules were found on
+      them, the edge pinch's least squeeze (GraspConfig.edge_min_squeeze_m) and the strip
+      taken at the edge like a stick (hinst.grasp.is_a_stick), so for those rules the batch is
+      no longer unseen.
     objects: [avocado, butter_block, c_battery, cork_coaster, lego_brick, lemon, marshmallow,
               soda_can, squash_ball, wooden_ruler]
+  - name: "8"
+    written: "2026-12-18"
+    first_run: >-
+      the full reproduction at the commit that added the batch (notebook 04), after the edge
+      pinch's least squeeze and the strip rule found on the seventh batch
+    note: Not looked at before its first run.
+    objects: [audio_cassette, cherry_tomato, chopstick, cricket_ball, drinking_glass,
+              house_brick, pillar_candle, slim_remote, wall_tile, yarn_ball]
