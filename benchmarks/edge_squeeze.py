@@ -86,22 +86,17 @@ def main() -> None:
     import pandas as pd
 
     from hinst.experiments.analysis import trial_share_lines
-    from hinst.experiments.benchmark import TrialStore
     from hinst.experiments.studies import study_dir
+    from hinst.experiments.sweeps import setting_trials
     from hinst.paths import NEW_OBJECTS
 
-    names = list(CATALOG) + [str(NEW_OBJECTS / f"{n}.yaml") for n in NEW]
-    short = list(CATALOG) + list(NEW)
+    objects = [(n, n) for n in CATALOG] + [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in NEW]
     seeds = [args.seed * 1000 + k for k in range(args.trials)]
     out = Path(args.out) if args.out else study_dir("edge_squeeze")
-    print(f"edge pinch, hinst, {len(names)} flat objects x {len(seeds)} seeds; trials: {out}")
+    print(f"edge pinch, hinst, {len(objects)} flat objects x {len(seeds)} seeds; trials: {out}")
     for squeeze in squeezes:
-        calls = {
-            f"{s}|{seed}|{squeeze:g}": (run_one, s, n, seed, squeeze)
-            for s, n in zip(short, names, strict=True)
-            for seed in seeds
-        }
-        t = pd.DataFrame(TrialStore(out / f"squeeze-{squeeze:g}").fill(calls, args.jobs))
+        store = out / f"squeeze-{squeeze:g}"
+        t = pd.DataFrame(setting_trials(run_one, objects, seeds, squeeze, store, args.jobs))
         print("\n".join(trial_share_lines(t, f"least squeeze {squeeze:g} mm", grip)))
 
 

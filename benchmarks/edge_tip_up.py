@@ -71,22 +71,17 @@ def main() -> None:
     import pandas as pd
 
     from hinst.experiments.analysis import trial_share_lines
-    from hinst.experiments.benchmark import TrialStore
     from hinst.experiments.studies import study_dir
-    from hinst.paths import ROOT
+    from hinst.experiments.sweeps import setting_trials
+    from hinst.paths import NEW_OBJECTS
 
-    names = list(CATALOG) + [str(ROOT / "data" / "new_objects" / f"{n}.yaml") for n in NEW]
-    short = [n.rsplit("/", 1)[-1].removesuffix(".yaml") for n in names]
+    objects = [(n, n) for n in CATALOG] + [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in NEW]
     seeds = [args.seed * 1000 + k for k in range(args.trials)]
     out = Path(args.out) if args.out else study_dir("edge_tip_up")
-    print(f"edge grasp, hinst, {len(names)} flat objects x {len(seeds)} seeds; trials: {out}")
+    print(f"edge grasp, hinst, {len(objects)} flat objects x {len(seeds)} seeds; trials: {out}")
     for angle in angles:
-        calls = {
-            f"{s}|{seed}|{angle:g}": (run_one, s, n, seed, angle)
-            for s, n in zip(short, names, strict=True)
-            for seed in seeds
-        }
-        t = pd.DataFrame(TrialStore(out / f"tip-{angle:g}").fill(calls, args.jobs))
+        store = out / f"tip-{angle:g}"
+        t = pd.DataFrame(setting_trials(run_one, objects, seeds, angle, store, args.jobs))
         print("\n".join(trial_share_lines(t, f"tip-up {angle:g} degrees", tipped)))
 
 

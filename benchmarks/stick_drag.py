@@ -64,20 +64,17 @@ def main() -> None:
     import pandas as pd
 
     from hinst.experiments.analysis import trial_share_lines
-    from hinst.experiments.benchmark import TrialStore
     from hinst.experiments.studies import study_dir
+    from hinst.experiments.sweeps import setting_trials
     from hinst.paths import NEW_OBJECTS
 
+    objects = [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in NEW]
     seeds = [args.seed * 1000 + k for k in range(args.trials)]
     out = Path(args.out) if args.out else study_dir("stick_drag")
     print(f"sticks, hinst, {len(NEW)} objects x {len(seeds)} seeds; trials: {out}")
     for rule in rules:
-        calls = {
-            f"{name}|{seed}|{rule}": (run_one, name, str(NEW_OBJECTS / f"{name}.yaml"), seed, rule)
-            for name in NEW
-            for seed in seeds
-        }
-        t = pd.DataFrame(TrialStore(out / f"stick-{rule}").fill(calls, args.jobs))
+        store = out / f"stick-{rule}"
+        t = pd.DataFrame(setting_trials(run_one, objects, seeds, rule, store, args.jobs))
         print("\n".join(trial_share_lines(t, f"stick rule {rule}", grasps)))
 
 

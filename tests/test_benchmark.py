@@ -186,6 +186,27 @@ def test_a_store_fills_only_the_calls_it_lacks_and_returns_them_in_order(tmp_pat
     assert len(store.load()) == 3
 
 
+def _labelled(label, name, seed, setting):
+    key = f"{label}|{seed}|{format(setting, 'g') if isinstance(setting, float) else setting}"
+    _RUN.append(key)
+    return {"key": key, "name": name, "seed": seed, "setting": setting}
+
+
+@pytest.mark.parametrize(("setting", "tag"), [(24.0, "24"), (0.5, "0.5"), ("on", "on")])
+def test_a_sweep_runs_every_object_and_seed_of_a_setting_once(tmp_path, setting, tag):
+    from hinst.experiments.sweeps import setting_trials
+
+    objects = [("pen", "data/new_objects/pen.yaml"), ("notebook", "notebook")]
+    _RUN.clear()
+    rows = setting_trials(_labelled, objects, [0, 1], setting, tmp_path / "s", jobs=1)
+    keys = [f"{o}|{s}|{tag}" for o in ("pen", "notebook") for s in (0, 1)]
+    assert [r["key"] for r in rows] == keys and sorted(_RUN) == sorted(keys)
+    assert rows[2]["name"] == "notebook" and rows[1]["seed"] == 1
+    _RUN.clear()
+    assert setting_trials(_labelled, objects, [0, 1], setting, tmp_path / "s", 1) == rows
+    assert _RUN == []  # stored: a re-run runs nothing
+
+
 def test_the_benchmark_scripts_share_their_trial_options():
     import argparse
 
