@@ -87,8 +87,12 @@ batches:
   - name: "8"
     written: "2026-12-18"
     first_run: >-
-      the full reproduction at the commit that added the batch (notebook 04), after the edge
-      pinch's least squeeze and the strip rule found on the seventh batch
-    note: Not looked at before its first run.
+      the full reproduction at 28d8ca1, the commit that added the batch (notebook 04; the run
+      committed as 59ff524), after the edge pinch's least squeeze and the strip rule found on
+      the seventh batch, with no change to the code after it
+    note: >-
+      Not looked at before its first run. After it only the failure counts of the stored run
+      were read (the tumbler and the pillar candle, pinched from the side, dropped in 7 and 6
+      of 10 trials; the chopstick not lifted in 10).
     objects: [audio_cassette, cherry_tomato, chopstick, cricket_ball, drinking_glass,
               house_brick, pillar_candle, slim_remote, wall_tile, yarn_ball]
