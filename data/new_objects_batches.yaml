@@ -91,8 +91,11 @@ batches:
       committed as 59ff524), after the edge pinch's least squeeze and the strip rule found on
       the seventh batch, with no change to the code after it
     note: >-
-      Not looked at before its first run. After it only the failure counts of the stored run
-      were read (the tumbler and the pillar candle, pinched from the side, dropped in 7 and 6
-      of 10 trials; the chopstick not lifted in 10).
+      Not looked at before its first run. After it the failure counts of the stored run were
+      read (the tumbler and the pillar candle, pinched from the side, dropped in 7 and 6 of 10
+      trials; the chopstick not lifted in 10), and a scratch rule made on them, a wrap from
+      the side for a cup of more than 400 cm3 of visible volume, was probed (Hinst, 10 trials
+      each: the tumbler 3 -> 10, the candle 4 -> 10; the catalog's plastic cup 10 -> 0) and not
+      adopted; for such a rule the batch is no longer unseen.
     objects: [audio_cassette, cherry_tomato, chopstick, cricket_ball, drinking_glass,
               house_brick, pillar_candle, slim_remote, wall_tile, yarn_ball]
