@@ -23,6 +23,7 @@ import argparse
 from pathlib import Path
 
 from hinst.experiments.benchmark import add_trial_options
+from hinst.experiments.sweeps import trial_key
 
 # the objects whose plan is the edge grasp's pinch across the thickness (flat as the camera
 # sees them): the catalog's, and those of data/new_objects (their file names)
@@ -52,7 +53,7 @@ def run_one(label: str, name: str, seed: int, squeeze_mm: float) -> dict:
     config = PickupConfig(grasp=GraspConfig(edge_min_squeeze_m=squeeze_mm / 1000))
     result, _ = run_pickup(resolve_object(name), make_controller("hinst"), seed=seed, config=config)
     return {
-        "key": f"{label}|{seed}|{squeeze_mm:g}",
+        "key": trial_key(label, seed, squeeze_mm),
         "object": label,
         "seed": seed,
         "squeeze_mm": squeeze_mm,

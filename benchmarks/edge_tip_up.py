@@ -21,6 +21,7 @@ import math
 from pathlib import Path
 
 from hinst.experiments.benchmark import add_trial_options
+from hinst.experiments.sweeps import trial_key
 
 # the objects whose plan is the edge grasp (flat as the camera sees them): the catalog's, and
 # those of data/new_objects (their file names)
@@ -39,7 +40,7 @@ def run_one(label: str, name: str, seed: int, angle_deg: float) -> dict:
     config = PickupConfig(tip_up_rad=math.radians(angle_deg))
     result, _ = run_pickup(spec, make_controller("hinst"), seed=seed, config=config)
     return {
-        "key": f"{label}|{seed}|{angle_deg:g}",
+        "key": trial_key(label, seed, angle_deg),
         "object": label,
         "seed": seed,
         "angle_deg": angle_deg,

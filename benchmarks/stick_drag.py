@@ -20,6 +20,7 @@ import argparse
 from pathlib import Path
 
 from hinst.experiments.benchmark import add_trial_options
+from hinst.experiments.sweeps import trial_key
 
 NEW = ("pen", "marker")  # the sticks of data/new_objects (their file names)
 
@@ -35,7 +36,7 @@ def run_one(label: str, path: str, seed: int, rule: str) -> dict:
     config = PickupConfig(grasp=GraspConfig(stick_edge=rule == "on"))
     result, _ = run_pickup(resolve_object(path), make_controller("hinst"), seed=seed, config=config)
     return {
-        "key": f"{label}|{seed}|{rule}",
+        "key": trial_key(label, seed, rule),
         "object": label,
         "seed": seed,
         "rule": rule,

@@ -30,29 +30,26 @@ def test_every_benchmark_script_has_a_help(script):
 
 
 @pytest.mark.parametrize(
-    ("args", "message"),
+    ("script", "args", "message"),
     [
-        (("--carry-factors", "0.5"), "--carry-factors must each be >= 1"),
-        (("--carry-factors", "two"), "--carry-factors: comma-separated numbers, got 'two'"),
-        (("--jumps", "5,x"), "--jumps: comma-separated whole numbers, got '5,x'"),
-        (("--jumps", "-1"), "--jumps must be >= 0"),
+        ("push_reaction", ("--carry-factors", "0.5"), "--carry-factors must each be >= 1"),
+        (
+            "push_reaction",
+            ("--carry-factors", "two"),
+            "--carry-factors: comma-separated numbers, got 'two'",
+        ),
+        ("push_reaction", ("--jumps", "5,x"), "--jumps: comma-separated whole numbers, got '5,x'"),
+        ("push_reaction", ("--jumps", "-1"), "--jumps must be >= 0"),
+        (
+            "edge_squeeze",
+            ("--squeeze-mm", "x"),
+            "--squeeze-mm: comma-separated numbers of millimetres, got 'x'",
+        ),
+        ("edge_squeeze", ("--squeeze-mm", "0,60"), "--squeeze-mm must lie in 0..48 mm"),
+        ("edge_squeeze", ("--trials", "0"), "--trials be >= 1"),
     ],
 )
-def test_the_push_reaction_script_refuses_bad_options_by_name(args, message):
-    out = run_script(BENCHMARKS / "push_reaction.py", *args)
-    assert out.returncode == 2
-    assert message in out.stderr
-
-
-@pytest.mark.parametrize(
-    ("args", "message"),
-    [
-        (("--squeeze-mm", "x"), "--squeeze-mm: comma-separated numbers of millimetres, got 'x'"),
-        (("--squeeze-mm", "0,60"), "--squeeze-mm must lie in 0..48 mm"),
-        (("--trials", "0"), "--trials be >= 1"),
-    ],
-)
-def test_the_edge_squeeze_script_refuses_bad_options_by_name(args, message):
-    out = run_script(BENCHMARKS / "edge_squeeze.py", *args)
+def test_a_benchmark_script_refuses_bad_options_by_name(script, args, message):
+    out = run_script(BENCHMARKS / f"{script}.py", *args)
     assert out.returncode == 2
     assert message in out.stderr

@@ -10,6 +10,14 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 
 
+def trial_key(label: str, seed: int, setting: float | str) -> str:
+    """A sweep trial's key in its store: ``label|seed|setting``, a number written as with
+    ``:g`` (the scripts' ``run_one`` give their rows this key, :func:`setting_trials` asks the
+    store for it)."""
+    tag = format(setting, "g") if isinstance(setting, float) else str(setting)
+    return f"{label}|{seed}|{tag}"
+
+
 def setting_trials(
     run_one: Callable[..., dict],
     objects: Iterable[tuple[str, str]],
@@ -22,13 +30,12 @@ def setting_trials(
     ``key``) for every object (``(label, name)``: the label it is stored under and the catalog
     name or file it is loaded from) and seed, run on ``jobs`` workers, each stored in
     ``store_dir`` as it finishes; the trials already there are not run again. A trial's key is
-    ``label|seed|setting`` (a number written as with ``:g``)."""
+    :func:`trial_key`'s."""
     from hinst.experiments.benchmark import TrialStore
 
-    tag = format(setting, "g") if isinstance(setting, float) else str(setting)
     seeds = list(seeds)
     calls = {
-        f"{label}|{seed}|{tag}": (run_one, label, name, seed, setting)
+        trial_key(label, seed, setting): (run_one, label, name, seed, setting)
         for label, name in objects
         for seed in seeds
     }
