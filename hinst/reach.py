@@ -11,17 +11,26 @@ object's spec, so it is the judge's, never the planner's (the planner sees only 
   (:attr:`hinst.grasp.GraspConfig.max_straddle_m`);
 * **too heavy**: its weight is more than friction can hold between the thumb and the fingers at
   the hand's strongest squeeze, ``m g > 2 mu F``, with ``F`` the thumb's maximum normal force
-  under the 0.5 N m joint bound (:attr:`HandReach.max_squeeze_n`).
+  under the 0.5 N m joint bound (:attr:`HandReach.max_squeeze_n`);
+* **too thin**: lying on the table, it is so low and narrow that the pinch's pads, closing on
+  it from above with their centres as low as they go (a pad's radius and 0.5 mm over the table,
+  :attr:`hinst.grasp.GraspConfig.min_tip_height_m`), meet each other before they meet it
+  (:func:`pads_meet_it`): a round thing lying (a chopstick, a wire) thinner than
+  ``h^2 / (r + h)`` (6.4 mm for pads of r = 12 mm at h = 12.5 mm). The repertoire moves such a
+  thing only in that pinch (a stick is dragged to the table's edge in it: the palm would roll
+  it); a wide thin thing (a card, a coin) is pushed by the palm and is not named.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from hinst.grasp import GraspConfig
+from hinst.hand_model import TIP_RADIUS_M
 from hinst.objects import ObjectSpec
 
-__all__ = ["HandReach", "out_of_reach"]
+__all__ = ["HandReach", "out_of_reach", "pads_meet_it"]
 
 G_M_S2 = 9.81
 
@@ -29,14 +38,41 @@ G_M_S2 = 9.81
 @dataclass(frozen=True)
 class HandReach:
     """The hand's limits the rule uses. ``max_squeeze_n``: the thumb's normal force at its
-    0.5 N m joint bound in the pinch (8-10 N measured in the simulated hand; the lower end)."""
+    0.5 N m joint bound in the pinch (8-10 N measured in the simulated hand; the lower end).
+    ``pad_radius_m`` and ``pad_centre_height_m``: the fingertip pads and how low their centres
+    go over the table."""
 
     max_width_m: float = GraspConfig().max_straddle_m
     max_squeeze_n: float = 8.0
+    pad_radius_m: float = TIP_RADIUS_M
+    pad_centre_height_m: float = GraspConfig().min_tip_height_m
+
+
+def pads_meet_it(spec: ObjectSpec, reach: HandReach | None = None) -> bool:
+    """Whether two pads closing across ``spec`` lying on the table, their centres at
+    ``pad_centre_height_m``, touch it before they touch each other (their centres ``2 r``
+    apart). Round (a sphere, a cylinder lying) of radius ``a`` under the pads' height ``h``: the
+    line of centres is ``r + a`` long and rises ``h - a``, so a pad's centre stops
+    ``sqrt((r + a)^2 - (h - a)^2)`` from its axis, and it is met if that is more than ``r``:
+    ``a > h^2 / (2 (r + h))``. Flat-sided (a box, a standing cylinder), ``w`` wide and ``t``
+    high: a pad meets its top edge ``sqrt(r^2 - (h - t)^2)`` from its centre, and it is met if
+    ``w / 2`` and that exceed ``r``; a side as high as the pads' centres always is."""
+    c = reach or HandReach()
+    r, h = c.pad_radius_m, c.pad_centre_height_m
+    width = min(spec.extents_m[:2])
+    height = spec.extents_m[2]
+    if height >= h:
+        return True
+    round_section = spec.shape == "sphere" or (spec.shape == "cylinder" and spec.lying)
+    if round_section:
+        a = height / 2
+        return (r + a) ** 2 - (h - a) ** 2 > r**2
+    return width / 2 + math.sqrt(max(r**2 - (h - height) ** 2, 0.0)) > r
 
 
 def out_of_reach(spec: ObjectSpec, reach: HandReach | None = None) -> str | None:
-    """Why the hand cannot hold ``spec`` ("too wide: ..." or "too heavy: ..."), or None."""
+    """Why the hand cannot hold ``spec`` ("too wide: ...", "too heavy: ..." or "too thin:
+    ..."), or None."""
     r = reach or HandReach()
     thinnest = min(spec.extents_m)
     if thinnest > r.max_width_m:
@@ -50,5 +86,11 @@ def out_of_reach(spec: ObjectSpec, reach: HandReach | None = None) -> str | None
         return (
             f"too heavy: {weight_n:.1f} N against at most {hold_n:.1f} N of friction "
             f"(2 x {spec.friction:g} x {r.max_squeeze_n:g} N)"
+        )
+    if not pads_meet_it(spec, r):
+        return (
+            f"too thin: {1000 * min(spec.extents_m[1:]):.1f} mm lying, the pads "
+            f"({1000 * r.pad_radius_m:.0f} mm) meet each other before it, their centres "
+            f"{1000 * r.pad_centre_height_m:.1f} mm over the table"
         )
     return None

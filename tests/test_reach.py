@@ -31,6 +31,28 @@ def test_wide_heavy_and_fitting_objects():
     assert out_of_reach(_spec(mass_kg=0.8, friction=0.3), reach).startswith("too heavy")
 
 
+def test_a_thing_lying_lower_and_narrower_than_the_pads_meet_is_too_thin():
+    # pads of 12 mm radius, centres 12.5 mm over the table: they meet each other 24 mm apart,
+    # and a round thing lying is touched first only if thicker than 12.5^2 / 24.5 = 6.38 mm
+    def stick(d, **kw):
+        return _spec(shape="cylinder", size_m=[d / 2, 0.2], lying=True, mass_kg=0.005, **kw)
+
+    assert out_of_reach(stick(0.006)).startswith("too thin")  # a chopstick
+    assert out_of_reach(stick(0.0063)).startswith("too thin")
+    assert out_of_reach(stick(0.0065)) is None
+    assert out_of_reach(stick(0.007)) is None  # a pencil
+    # the same 6 mm rod standing is as high as the pads: met on its side
+    assert out_of_reach(_spec(shape="cylinder", size_m=[0.003, 0.1], mass_kg=0.005)) is None
+    # flat-sided: a 6 x 6 mm bar is met at its top edges, a 5 x 5 mm one is not; a wide thin
+    # thing (a coaster) is met whatever its thickness (and the palm pushes it to the edge)
+    assert out_of_reach(_spec(size_m=[0.2, 0.006, 0.006], mass_kg=0.005)) is None
+    assert out_of_reach(_spec(size_m=[0.2, 0.005, 0.005], mass_kg=0.005)).startswith("too thin")
+    assert out_of_reach(_spec(size_m=[0.1, 0.1, 0.005], mass_kg=0.005)) is None
+    # the rule is the judge's: pads of another size move the limit
+    big = HandReach(pad_radius_m=0.015, pad_centre_height_m=0.0155)
+    assert out_of_reach(stick(0.0075), big).startswith("too thin")
+
+
 def test_tables_report_out_of_reach_objects_apart():
     t = pd.DataFrame(
         {
