@@ -115,6 +115,9 @@ class GraspConfig:
     wrap_max_reach_miss_m: float = 0.5 * TIP_RADIUS_M
     tall_aspect: float = 1.5  # a cup-shaped object this many times taller than wide: a wrap
     wrap_gap_m: float = 0.004  # wrap: the object's near side this far from the palm face
+    # a pinch from the side (a cup) holds the object with its near side a wrap's gap from the
+    # palm face, not at the fingertips' full depth (see _grasp_of_kind); False: at tip_depth_m
+    side_pinch_at_palm: bool = True
     # a wrap from the side of a round footprint (a bottle, a can) closes its fingertips on the
     # object's far half, this fraction of its radius beyond its axis, so that the contact normals
     # lean towards the palm: the fingers pull it into the palm (a power grasp) instead of
@@ -777,6 +780,11 @@ def _grasp_of_kind(
     depth = c.tip_depth_m
     if kind == "wrap":  # the object against the palm (its side, or its top), fingers round it
         depth = PALM_FACE_X_M + c.wrap_gap_m + (half if side else height - z_contact)
+    elif side and kind == "pinch" and c.side_pinch_at_palm:
+        # pinched at the fingertips' full depth, a heavy cup was drawn into the palm as its
+        # weight came on (a 250 g glass 28-37 mm, set down 4.7 cm from where it was meant to
+        # be): the pinch holds it where the palm would stop it
+        depth = min(depth, PALM_FACE_X_M + c.wrap_gap_m + half)
     open_span = min(2 * (half_open + TIP_RADIUS_M + c.clearance_m), c.max_open_span_m)
     far_side = kind == "wrap" and side and view.round_footprint  # a flat face gives no pull
     tip_x = depth + (c.wrap_far_side * half if far_side else 0.0)

@@ -533,3 +533,33 @@ def test_the_open_hand_straddles_the_object(seen):
     half = seen.extents_m[1] / 2 if seen.flat_top else seen.extents_m[2] / 2
     middle, thumb = across[1], across[3]
     assert middle > half + TIP_RADIUS_M and -thumb > half + TIP_RADIUS_M, (g.kind, across)
+
+
+@pytest.mark.parametrize("width_m, height_m", [(0.076, 0.11), (0.082, 0.095), (0.06, 0.08)])
+def test_a_cup_is_pinched_from_the_side_a_wraps_gap_from_the_palm(width_m, height_m):
+    # pinched at the fingertips' full depth (its near side 3 cm from the palm), a 250 g glass
+    # was pushed 35-37 mm along the squeeze axis and 18-22 mm towards the palm as its weight
+    # came on, and set down 5.7-5.9 cm from where it was meant to be: the pinch holds a cup
+    # where the palm would stop it
+    from dataclasses import replace
+
+    from hinst.geometry import matrix_from_quaternion
+    from hinst.grasp import PALM_FACE_X_M, GraspConfig
+    from hinst.hand_model import TIP_RADIUS_M
+
+    c = GraspConfig()
+    seen = view(width_m, width_m, height_m, shape="cup", round_=True)
+
+    def gap(config):
+        g = choose_grasp(seen, config)
+        assert g.kind == "pinch" and g.side
+        normal = matrix_from_quaternion(g.palm_orientation_xyzw)[:, 0]
+        target = np.array([0.0, 0.0, g.contact_height_m])
+        depth = float((target - np.array(g.palm_position_m)) @ normal)
+        return depth - PALM_FACE_X_M - width_m / 2, g.reach_error_m
+
+    near, miss = gap(c)
+    assert near == pytest.approx(c.wrap_gap_m, abs=5e-4)
+    assert miss < 0.5 * TIP_RADIUS_M  # the bent fingers still close on it
+    far, _ = gap(replace(c, side_pinch_at_palm=False))
+    assert far == pytest.approx(c.tip_depth_m - PALM_FACE_X_M - width_m / 2, abs=5e-4)

@@ -1,0 +1,96 @@
+"""Where a cup pinched from the side is held: ``GraspConfig.side_pinch_at_palm``.
+
+The pinch from the side (the paper's rule for cup-shaped things) used to hold the object at
+the fingertips' full depth, 8 cm in front of the palm frame: a 7.6 cm glass had its near side
+3 cm from the palm face. As its weight came on, a 250 g glass was pushed 35-37 mm along the
+squeeze axis and 18-22 mm towards the palm in half its trials, and set down 5.7-5.9 cm from
+where it was meant to be (held, but placed outside the 4 cm tolerance). With the rule, the
+pinch holds a cup with its near side a wrap's gap (4 mm) from the palm face, where the palm
+would stop it (the README's grasp rule). This script runs Hinst on the cup-shaped things the
+side pinch takes first (the catalog's and ``data/new_objects``'), ``--trials`` seeds each, with
+the rule ``on`` and ``off``, and prints per setting the share picked with its 95 % Wilson
+interval, then each object's successes, how its other trials ended, its median peak grip and
+its median slide in the hand over the lift and carry (at the hold). Each finished trial is
+appended to ``OUT/at-palm-SETTING/trials.jsonl`` at once and skipped on a re-run (``--out``
+defaults to a folder named for the code's fingerprint).
+
+Usage: python benchmarks/side_pinch_depth.py [--at-palm on,off] [--trials 10] [--seed 0]
+       [--out DIR] [--jobs J]
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+from hinst.experiments.benchmark import add_trial_options
+from hinst.experiments.sweeps import trial_key
+
+# the cup-shaped things whose first grasp is the pinch from the side: the catalog's, and those
+# of data/new_objects (their file names)
+CATALOG = ("paper_box", "paper_cup_empty", "paper_cup_water", "plastic_cup")
+NEW = ("bean_can", "drinking_glass", "jam_jar", "mug", "pillar_candle", "toilet_roll")
+
+
+def run_one(label: str, name: str, seed: int, at_palm: str) -> dict:
+    """One pickup of ``name`` (a catalog name or a YAML path; ``label`` names it in the store)
+    with the side pinch held at the palm (``on``) or at the fingertips' full depth (``off``)."""
+    from hinst.controllers import make_controller
+    from hinst.experiments.pickup import PickupConfig, run_pickup
+    from hinst.grasp import GraspConfig
+    from hinst.objects import resolve_object
+
+    config = PickupConfig(grasp=GraspConfig(side_pinch_at_palm=at_palm == "on"))
+    result, _ = run_pickup(resolve_object(name), make_controller("hinst"), seed=seed, config=config)
+    return {
+        "key": trial_key(label, seed, at_palm),
+        "object": label,
+        "seed": seed,
+        "at_palm": at_palm,
+        "success": result.success,
+        "failure": result.failure,
+        "retries": result.retries,
+        "peak_grip_force_n": result.peak_grip_force_n,
+        "hold_slide_m": result.hold_slide_m,
+        "duration_s": result.duration_s,
+    }
+
+
+def grip_and_slide(rows) -> str:
+    """An object's median peak grip and median slide in the hand at the hold."""
+    slide = rows.hold_slide_m.dropna()
+    held = "never held"
+    if len(slide):
+        held = f"median slide at the hold {1000 * slide.median():.0f} mm"
+    return f"median peak grip {rows.peak_grip_force_n.median():.1f} N, {held}"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("--at-palm", default="on,off", help="the rule's settings: on, off or both")
+    add_trial_options(ap, 10, "the benchmark's 10")
+    args = ap.parse_args()
+    settings = args.at_palm.split(",")
+    if any(s not in ("on", "off") for s in settings) or args.trials < 1:
+        ap.error(f"--at-palm: on, off or on,off (got '{args.at_palm}'); --trials must be >= 1")
+
+    import pandas as pd
+
+    from hinst.experiments.analysis import trial_share_lines
+    from hinst.experiments.studies import study_dir
+    from hinst.experiments.sweeps import setting_trials
+    from hinst.paths import NEW_OBJECTS
+
+    objects = [(n, n) for n in CATALOG] + [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in NEW]
+    seeds = [args.seed * 1000 + k for k in range(args.trials)]
+    out = Path(args.out) if args.out else study_dir("side_pinch_depth")
+    n = f"{len(objects)} cup-shaped objects x {len(seeds)} seeds"
+    print(f"side pinch, hinst, {n}; trials: {out}")
+    for setting in settings:
+        store = out / f"at-palm-{setting}"
+        t = pd.DataFrame(setting_trials(run_one, objects, seeds, setting, store, args.jobs))
+        print("\n".join(trial_share_lines(t, f"side pinch at the palm {setting}", grip_and_slide)))
+
+
+if __name__ == "__main__":
+    main()
