@@ -96,6 +96,25 @@ batches:
       trials; the chopstick not lifted in 10), and a scratch rule made on them, a wrap from
       the side for a cup of more than 400 cm3 of visible volume, was probed (Hinst, 10 trials
       each: the tumbler 3 -> 10, the candle 4 -> 10; the catalog's plastic cup 10 -> 0) and not
-      adopted; for such a rule the batch is no longer unseen.
+      adopted; for such a rule the batch is no longer unseen. Later the tumbler was traced
+      (seeds 0-9: pinched at the fingertips' full depth it moved 35-37 mm along the squeeze
+      axis and 18-22 mm towards the palm as its weight came on, in half its trials) and the
+      side pinch held at the palm (GraspConfig.side_pinch_at_palm) was found on it; the
+      chopstick was traced (seed 0: its pads touched it at 0.09 N at most) and the reach rule's
+      "too thin" was found on it. For those two rules the batch is no longer unseen.
     objects: [audio_cassette, cherry_tomato, chopstick, cricket_ball, drinking_glass,
               house_brick, pillar_candle, slim_remote, wall_tile, yarn_ball]
+  - name: "9"
+    written: "2026-12-18"
+    first_run: >-
+      the full reproduction at the commit that added the batch (notebook 04), after the side
+      pinch held at the palm and the reach rule's "too thin", both found on the eighth batch,
+      with no change to the code after it
+    note: >-
+      Written to test those two rules and the rest on objects nobody had looked at: cups of
+      every weight taken from the side (a teacup, an espresso cup, a jar candle, a paper hot
+      cup with 200 ml of coffee, fragile), tall heavy and slippery ones (a pint glass, a steel
+      vacuum flask, a spice jar), a soft hollow ball (a bath duck), a box lying (a whiteboard
+      eraser) and a small standing spool. Not looked at before its first run.
+    objects: [coffee_cup_full, espresso_cup, jar_candle, pint_glass, rubber_duck, spice_jar,
+              tea_cup, thermos_flask, thread_spool, whiteboard_eraser]
