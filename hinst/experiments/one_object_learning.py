@@ -5,7 +5,8 @@ calls :func:`calibrate`.
 
 The four pickups (two of the empty cup, two of the cup 1/3 full of water, seeds ``seed`` to
 ``seed + 3``) run with each fixed grip of the config's grid, in ascending order, until every cup
-has been lifted. The calibration grip and the fixed-force baseline's grip follow from that sweep
+has been lifted, in the precision pinch of the typical signals (:data:`hinst.experiments.signals.
+CUP_PINCH`). The calibration grip and the fixed-force baseline's grip follow from that sweep
 by the rules of :class:`hinst.calibration.CalibrationConfig`; the calibration grip's four traces
 give the thresholds.
 """
@@ -24,6 +25,7 @@ from hinst.calibration import (
 )
 from hinst.controllers import make_controller
 from hinst.experiments.pickup import PickupResult, run_pickup
+from hinst.experiments.signals import CUP_PINCH
 from hinst.objects import load_catalog
 
 
@@ -33,7 +35,7 @@ class CalibrationError(RuntimeError):
 
 def _pickups(kp: float, c: CalibrationConfig, cat) -> list[tuple[PickupResult, pd.DataFrame]]:
     return [
-        run_pickup(cat[name], make_controller(f"fixed:{kp!r}"), seed=c.seed + k, trace=True)
+        run_pickup(cat[name], make_controller(f"fixed:{kp!r}"), c.seed + k, CUP_PINCH, trace=True)
         for k, name in enumerate(c.cups)
     ]
 

@@ -6,6 +6,12 @@ holds the empty paper cup and lets the cup 1/3 full of water slip while it is li
 paper's four calibration pickups did ("two had 1/3 of the cup filled with water to induce
 slipping during lifting"). :func:`event_windows` finds each typical event on a fingertip where it
 truly happens.
+
+These pickups, and the one-object learning's (:mod:`hinst.experiments.one_object_learning`),
+hold the cup in the precision pinch at the fingertips' full depth, its near side 3 cm from the
+palm (:data:`CUP_PINCH`): the benchmark's pinch from the side holds a cup a wrap's gap from the
+palm (``GraspConfig.side_pinch_at_palm``), where the cup with water no longer slips as it is
+lifted, the event the calibration learns from and the figure shows.
 """
 
 from __future__ import annotations
@@ -14,10 +20,13 @@ import pandas as pd
 
 from hinst.calibration import load_calibration_grip
 from hinst.controllers import make_controller
-from hinst.experiments.pickup import PickupResult, run_pickup
+from hinst.experiments.pickup import PickupConfig, PickupResult, run_pickup
+from hinst.grasp import GraspConfig
 from hinst.objects import load_catalog
 
 CUPS = ("paper_cup_empty", "paper_cup_water")
+# the calibration cups' pickups: the pinch from the side at the fingertips' full depth (above)
+CUP_PINCH = PickupConfig(grasp=GraspConfig(side_pinch_at_palm=False))
 
 
 def cup_pickup(
@@ -27,7 +36,7 @@ def cup_pickup(
     ``kp_nm_per_rad`` is given), with its per-tick trace."""
     spec = load_catalog()[name]
     kp = load_calibration_grip() if kp_nm_per_rad is None else kp_nm_per_rad
-    return run_pickup(spec, make_controller(f"fixed:{kp!r}"), seed, trace=True)
+    return run_pickup(spec, make_controller(f"fixed:{kp!r}"), seed, CUP_PINCH, trace=True)
 
 
 def _finger(trace: pd.DataFrame, finger: str) -> pd.DataFrame:
@@ -123,9 +132,10 @@ def event_changes(windows: dict[str, tuple], span_s: float = 0.3) -> pd.DataFram
 def hinst_pickup(
     name: str = "paper_cup_water", seed: int = 0, thresholds_path=None
 ) -> tuple[PickupResult, pd.DataFrame]:
-    """One Hinst pickup (calibrated thresholds from ``data/thresholds.json``), with trace."""
+    """One Hinst pickup (calibrated thresholds from ``data/thresholds.json``), with trace, in
+    the calibration cups' pinch (:data:`CUP_PINCH`)."""
     from hinst.calibration import load_thresholds
 
     spec = load_catalog()[name]
     controller = make_controller("hinst", load_thresholds(thresholds_path))
-    return run_pickup(spec, controller, seed, trace=True)
+    return run_pickup(spec, controller, seed, CUP_PINCH, trace=True)
