@@ -2,9 +2,9 @@
 
 The pinch from the side (the paper's rule for cup-shaped things) used to hold the object at
 the fingertips' full depth, 8 cm in front of the palm frame: a 7.6 cm glass had its near side
-3 cm from the palm face. As its weight came on, a 250 g glass was pushed 35-37 mm along the
-squeeze axis and 18-22 mm towards the palm in half its trials, and set down 5.7-5.9 cm from
-where it was meant to be (held, but placed outside the 4 cm tolerance). With the rule, the
+3 cm from the palm face. As its weight came on, the 250 g glass slid in the hand, towards the
+palm and along the squeeze axis, and was set down outside the 4 cm tolerance (held, but placed
+elsewhere: "dropped"). With the rule, the
 pinch holds a cup with its near side a wrap's gap (4 mm) from the palm face, where the palm
 would stop it (the README's grasp rule). This script runs Hinst on the cup-shaped things the
 side pinch takes first (the catalog's and ``data/new_objects``'), ``--trials`` seeds each, with

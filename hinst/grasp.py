@@ -781,9 +781,10 @@ def _grasp_of_kind(
     if kind == "wrap":  # the object against the palm (its side, or its top), fingers round it
         depth = PALM_FACE_X_M + c.wrap_gap_m + (half if side else height - z_contact)
     elif side and kind == "pinch" and c.side_pinch_at_palm:
-        # pinched at the fingertips' full depth, a heavy cup was drawn into the palm as its
-        # weight came on (a 250 g glass 28-37 mm, set down 4.7 cm from where it was meant to
-        # be): the pinch holds it where the palm would stop it
+        # pinched at the fingertips' full depth, its near side 3 cm from the palm, a heavy cup
+        # slid in the hand as its weight came on, towards the palm and along the squeeze axis,
+        # and was set down elsewhere (benchmarks/side_pinch_depth.py): the pinch holds it
+        # where the palm would stop it
         depth = min(depth, PALM_FACE_X_M + c.wrap_gap_m + half)
     open_span = min(2 * (half_open + TIP_RADIUS_M + c.clearance_m), c.max_open_span_m)
     far_side = kind == "wrap" and side and view.round_footprint  # a flat face gives no pull

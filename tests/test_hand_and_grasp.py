@@ -538,9 +538,8 @@ def test_the_open_hand_straddles_the_object(seen):
 @pytest.mark.parametrize("width_m, height_m", [(0.076, 0.11), (0.082, 0.095), (0.06, 0.08)])
 def test_a_cup_is_pinched_from_the_side_a_wraps_gap_from_the_palm(width_m, height_m):
     # pinched at the fingertips' full depth (its near side 3 cm from the palm), a 250 g glass
-    # was pushed 35-37 mm along the squeeze axis and 18-22 mm towards the palm as its weight
-    # came on, and set down 5.7-5.9 cm from where it was meant to be: the pinch holds a cup
-    # where the palm would stop it
+    # slid in the hand as its weight came on and was set down elsewhere
+    # (benchmarks/side_pinch_depth.py): the pinch holds a cup where the palm would stop it
     from dataclasses import replace
 
     from hinst.geometry import matrix_from_quaternion
