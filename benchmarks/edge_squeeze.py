@@ -20,7 +20,6 @@ Usage: python benchmarks/edge_squeeze.py [--squeeze-mm 0,24] [--trials 10] [--se
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from hinst.experiments.benchmark import add_trial_options
 from hinst.experiments.sweeps import trial_key
@@ -84,21 +83,11 @@ def main() -> None:
     if any(not 0.0 <= s <= 48.0 for s in squeezes) or args.trials < 1:
         ap.error("--squeeze-mm must lie in 0..48 mm (two pads) and --trials be >= 1")
 
-    import pandas as pd
+    from hinst.experiments.sweeps import run_sweep
 
-    from hinst.experiments.analysis import trial_share_lines
-    from hinst.experiments.studies import study_dir
-    from hinst.experiments.sweeps import setting_trials
-    from hinst.paths import NEW_OBJECTS
-
-    objects = [(n, n) for n in CATALOG] + [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in NEW]
-    seeds = [args.seed * 1000 + k for k in range(args.trials)]
-    out = Path(args.out) if args.out else study_dir("edge_squeeze")
-    print(f"edge pinch, hinst, {len(objects)} flat objects x {len(seeds)} seeds; trials: {out}")
-    for squeeze in squeezes:
-        store = out / f"squeeze-{squeeze:g}"
-        t = pd.DataFrame(setting_trials(run_one, objects, seeds, squeeze, store, args.jobs))
-        print("\n".join(trial_share_lines(t, f"least squeeze {squeeze:g} mm", grip)))
+    args.settings = squeezes
+    label = "least squeeze {:g} mm".format
+    run_sweep(run_one, CATALOG, NEW, args, "edge_squeeze", "edge pinch", "squeeze", label, grip)
 
 
 if __name__ == "__main__":

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import argparse
 import math
-from pathlib import Path
 
 from hinst.experiments.benchmark import add_trial_options
 from hinst.experiments.sweeps import trial_key
@@ -69,21 +68,11 @@ def main() -> None:
     if any(not 0.0 <= a <= 90.0 for a in angles) or args.trials < 1:
         ap.error("--angles must lie in 0..90 degrees and --trials be >= 1")
 
-    import pandas as pd
+    from hinst.experiments.sweeps import run_sweep
 
-    from hinst.experiments.analysis import trial_share_lines
-    from hinst.experiments.studies import study_dir
-    from hinst.experiments.sweeps import setting_trials
-    from hinst.paths import NEW_OBJECTS
-
-    objects = [(n, n) for n in CATALOG] + [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in NEW]
-    seeds = [args.seed * 1000 + k for k in range(args.trials)]
-    out = Path(args.out) if args.out else study_dir("edge_tip_up")
-    print(f"edge grasp, hinst, {len(objects)} flat objects x {len(seeds)} seeds; trials: {out}")
-    for angle in angles:
-        store = out / f"tip-{angle:g}"
-        t = pd.DataFrame(setting_trials(run_one, objects, seeds, angle, store, args.jobs))
-        print("\n".join(trial_share_lines(t, f"tip-up {angle:g} degrees", tipped)))
+    args.settings = angles
+    label = "tip-up {:g} degrees".format
+    run_sweep(run_one, CATALOG, NEW, args, "edge_tip_up", "edge grasp", "tip", label, tipped)
 
 
 if __name__ == "__main__":

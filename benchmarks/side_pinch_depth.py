@@ -21,7 +21,6 @@ Usage: python benchmarks/side_pinch_depth.py [--at-palm on,off] [--trials 10] [-
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from hinst.experiments.benchmark import add_trial_options
 from hinst.experiments.sweeps import trial_key
@@ -74,22 +73,12 @@ def main() -> None:
     if any(s not in ("on", "off") for s in settings) or args.trials < 1:
         ap.error(f"--at-palm: on, off or on,off (got '{args.at_palm}'); --trials must be >= 1")
 
-    import pandas as pd
+    from hinst.experiments.sweeps import run_sweep
 
-    from hinst.experiments.analysis import trial_share_lines
-    from hinst.experiments.studies import study_dir
-    from hinst.experiments.sweeps import setting_trials
-    from hinst.paths import NEW_OBJECTS
-
-    objects = [(n, n) for n in CATALOG] + [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in NEW]
-    seeds = [args.seed * 1000 + k for k in range(args.trials)]
-    out = Path(args.out) if args.out else study_dir("side_pinch_depth")
-    n = f"{len(objects)} cup-shaped objects x {len(seeds)} seeds"
-    print(f"side pinch, hinst, {n}; trials: {out}")
-    for setting in settings:
-        store = out / f"at-palm-{setting}"
-        t = pd.DataFrame(setting_trials(run_one, objects, seeds, setting, store, args.jobs))
-        print("\n".join(trial_share_lines(t, f"side pinch at the palm {setting}", grip_and_slide)))
+    args.settings = settings
+    label = "side pinch at the palm {}".format
+    study = "side_pinch_depth"
+    run_sweep(run_one, CATALOG, NEW, args, study, "side pinch", "at-palm", label, grip_and_slide)
 
 
 if __name__ == "__main__":

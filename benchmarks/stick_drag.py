@@ -17,7 +17,6 @@ Usage: python benchmarks/stick_drag.py [--rule on,off] [--trials 10] [--seed 0] 
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from hinst.experiments.benchmark import add_trial_options
 from hinst.experiments.sweeps import trial_key
@@ -62,21 +61,11 @@ def main() -> None:
     if any(r not in ("on", "off") for r in rules) or args.trials < 1:
         ap.error(f"--rule: on, off or on,off (got '{args.rule}'); --trials must be >= 1")
 
-    import pandas as pd
+    from hinst.experiments.sweeps import run_sweep
 
-    from hinst.experiments.analysis import trial_share_lines
-    from hinst.experiments.studies import study_dir
-    from hinst.experiments.sweeps import setting_trials
-    from hinst.paths import NEW_OBJECTS
-
-    objects = [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in NEW]
-    seeds = [args.seed * 1000 + k for k in range(args.trials)]
-    out = Path(args.out) if args.out else study_dir("stick_drag")
-    print(f"sticks, hinst, {len(NEW)} objects x {len(seeds)} seeds; trials: {out}")
-    for rule in rules:
-        store = out / f"stick-{rule}"
-        t = pd.DataFrame(setting_trials(run_one, objects, seeds, rule, store, args.jobs))
-        print("\n".join(trial_share_lines(t, f"stick rule {rule}", grasps)))
+    args.settings = rules
+    label = "stick rule {}".format
+    run_sweep(run_one, (), NEW, args, "stick_drag", "sticks", "stick", label, grasps)
 
 
 if __name__ == "__main__":

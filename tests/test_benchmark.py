@@ -207,6 +207,36 @@ def test_a_sweep_runs_every_object_and_seed_of_a_setting_once(tmp_path, setting,
     assert _RUN == []  # stored: a re-run runs nothing
 
 
+def _judged(label, name, seed, setting):
+    row = _labelled(label, name, seed, setting)
+    row.update(object=label, success=seed % 2 == 0, failure=None if seed % 2 == 0 else "dropped")
+    return row
+
+
+def test_a_scripts_sweep_stores_each_setting_apart_and_prints_its_share(tmp_path, capsys):
+    import argparse
+
+    from hinst.experiments.sweeps import run_sweep
+
+    args = argparse.Namespace(trials=2, seed=0, out=str(tmp_path), jobs=1, settings=[24.0, 0.0])
+    _RUN.clear()
+    run_sweep(
+        _judged, ["notebook"], ["pen"], args, "x", "edge pinch", "squeeze", "sq {:g}".format, len
+    )
+    out = capsys.readouterr().out.splitlines()
+    assert out[0] == f"edge pinch, hinst, 2 objects x 2 seeds; trials: {tmp_path}"
+    assert out[1].startswith("  sq 24: picked  50.0%") and out[1].endswith("of 4")
+    assert out[2].split() == ["notebook", "1", "of", "2", "(2);", "dropped", "1"]
+    assert out[4].startswith("  sq 0: picked")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["squeeze-0", "squeeze-24"]
+    assert len(_RUN) == 8
+    _RUN.clear()
+    run_sweep(
+        _judged, ["notebook"], ["pen"], args, "x", "edge pinch", "squeeze", "sq {:g}".format, len
+    )
+    assert _RUN == []  # stored: a re-run runs nothing
+
+
 def test_the_benchmark_scripts_share_their_trial_options():
     import argparse
 

@@ -14,8 +14,12 @@ def trial_key(label: str, seed: int, setting: float | str) -> str:
     """A sweep trial's key in its store: ``label|seed|setting``, a number written as with
     ``:g`` (the scripts' ``run_one`` give their rows this key, :func:`setting_trials` asks the
     store for it)."""
-    tag = format(setting, "g") if isinstance(setting, float) else str(setting)
-    return f"{label}|{seed}|{tag}"
+    return f"{label}|{seed}|{_tag(setting)}"
+
+
+def _tag(setting: float | str) -> str:
+    """A setting as the stores name it: a number as with ``:g``."""
+    return format(setting, "g") if isinstance(setting, float) else str(setting)
 
 
 def setting_trials(
@@ -40,3 +44,38 @@ def setting_trials(
         for seed in seeds
     }
     return TrialStore(store_dir).fill(calls, jobs)
+
+
+def run_sweep(
+    run_one: Callable[..., dict],
+    catalog: Iterable[str],
+    new: Iterable[str],
+    args,
+    study: str,
+    heading: str,
+    store_prefix: str,
+    label: Callable[[float | str], str],
+    detail: Callable,
+) -> None:
+    """A benchmark script's sweep, printed: the ``catalog`` names and the ``new`` held-out
+    objects (file names in ``data/new_objects``) x ``args.trials`` seeds (trial k:
+    ``args.seed * 1000 + k``), once per setting in ``args.settings``, each setting stored in
+    ``OUT/{store_prefix}-{setting}`` (``OUT``: ``args.out`` or a folder named for the code's
+    fingerprint, :func:`hinst.experiments.studies.study_dir` of ``study``). Prints a heading
+    (``heading``, the counts and the folder), then per setting the share picked with its 95 %
+    Wilson interval under ``label(setting)`` and each object's line with ``detail(rows)``
+    (:func:`hinst.experiments.analysis.trial_share_lines`)."""
+    import pandas as pd
+
+    from hinst.experiments.analysis import trial_share_lines
+    from hinst.experiments.studies import study_dir
+    from hinst.paths import NEW_OBJECTS
+
+    objects = [(n, n) for n in catalog] + [(n, str(NEW_OBJECTS / f"{n}.yaml")) for n in new]
+    seeds = [args.seed * 1000 + k for k in range(args.trials)]
+    out = Path(args.out) if args.out else study_dir(study)
+    print(f"{heading}, hinst, {len(objects)} objects x {len(seeds)} seeds; trials: {out}")
+    for setting in args.settings:
+        store = out / f"{store_prefix}-{_tag(setting)}"
+        t = pd.DataFrame(setting_trials(run_one, objects, seeds, setting, store, args.jobs))
+        print("\n".join(trial_share_lines(t, label(setting), detail)))
