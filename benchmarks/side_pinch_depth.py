@@ -69,13 +69,9 @@ def main() -> None:
     ap.add_argument("--at-palm", default="on,off", help="the rule's settings: on, off or both")
     add_trial_options(ap, 10, "the benchmark's 10")
     args = ap.parse_args()
-    settings = args.at_palm.split(",")
-    if any(s not in ("on", "off") for s in settings) or args.trials < 1:
-        ap.error(f"--at-palm: on, off or on,off (got '{args.at_palm}'); --trials must be >= 1")
+    from hinst.experiments.sweeps import on_off_settings, run_sweep
 
-    from hinst.experiments.sweeps import run_sweep
-
-    args.settings = settings
+    args.settings = on_off_settings(ap, args.at_palm, "--at-palm", args.trials)
     label = "side pinch at the palm {}".format
     study = "side_pinch_depth"
     run_sweep(run_one, CATALOG, NEW, args, study, "side pinch", "at-palm", label, grip_and_slide)

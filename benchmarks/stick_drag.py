@@ -57,13 +57,9 @@ def main() -> None:
     ap.add_argument("--rule", default="on,off", help="the stick rule's settings: on, off or both")
     add_trial_options(ap, 10, "the benchmark's 10")
     args = ap.parse_args()
-    rules = args.rule.split(",")
-    if any(r not in ("on", "off") for r in rules) or args.trials < 1:
-        ap.error(f"--rule: on, off or on,off (got '{args.rule}'); --trials must be >= 1")
+    from hinst.experiments.sweeps import on_off_settings, run_sweep
 
-    from hinst.experiments.sweeps import run_sweep
-
-    args.settings = rules
+    args.settings = on_off_settings(ap, args.rule, "--rule", args.trials)
     label = "stick rule {}".format
     run_sweep(run_one, (), NEW, args, "stick_drag", "sticks", "stick", label, grasps)
 

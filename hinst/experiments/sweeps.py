@@ -79,3 +79,12 @@ def run_sweep(
         store = out / f"{store_prefix}-{_tag(setting)}"
         t = pd.DataFrame(setting_trials(run_one, objects, seeds, setting, store, args.jobs))
         print("\n".join(trial_share_lines(t, label(setting), detail)))
+
+
+def on_off_settings(parser, value: str, flag: str, trials: int) -> list[str]:
+    """A script's rule settings from ``value`` (``on``, ``off`` or ``on,off``) for its option
+    ``flag``; a bad one, or ``trials`` under 1, is refused by name (``parser.error``)."""
+    settings = value.split(",")
+    if any(s not in ("on", "off") for s in settings) or trials < 1:
+        parser.error(f"{flag}: on, off or on,off (got '{value}'); --trials must be >= 1")
+    return settings
