@@ -107,9 +107,10 @@ batches:
   - name: "9"
     written: "2026-12-18"
     first_run: >-
-      the full reproduction at the commit that added the batch (notebook 04), after the side
-      pinch held at the palm and the reach rule's "too thin", both found on the eighth batch,
-      with no change to the code after it
+      the full reproduction at 65ec6a0 (notebook 04), after the side pinch held at the palm and
+      the reach rule's "too thin", both found on the eighth batch; the batch was added at
+      a0c2b0a, and the two commits after it keep the calibration cups' pickups in the precision
+      pinch (ccc6caa) and change comments (65ec6a0): the benchmark's pickups as at a0c2b0a
     note: >-
       Written to test those two rules and the rest on objects nobody had looked at: cups of
       every weight taken from the side (a teacup, an espresso cup, a jar candle, a paper hot
