@@ -76,18 +76,15 @@ def main() -> None:
     )
     add_trial_options(ap, 10, "the benchmark's 10")
     args = ap.parse_args()
-    try:
-        squeezes = [float(s) for s in args.squeeze_mm.split(",")]
-    except ValueError:
-        ap.error(f"--squeeze-mm: comma-separated numbers of millimetres, got '{args.squeeze_mm}'")
-    if any(not 0.0 <= s <= 48.0 for s in squeezes) or args.trials < 1:
-        ap.error("--squeeze-mm must lie in 0..48 mm (two pads) and --trials be >= 1")
 
-    from hinst.experiments.sweeps import run_sweep
+    from hinst.experiments.sweeps import number_settings, run_sweep
 
-    args.settings = squeezes
+    squeezes = number_settings(
+        ap, args.squeeze_mm, "--squeeze-mm", "millimetres", 0, 48, "mm (two pads)", args.trials
+    )
     label = "least squeeze {:g} mm".format
-    run_sweep(run_one, CATALOG, NEW, args, "edge_squeeze", "edge pinch", "squeeze", label, grip)
+    study = "edge_squeeze"
+    run_sweep(run_one, CATALOG, NEW, args, squeezes, study, "edge pinch", "squeeze", label, grip)
 
 
 if __name__ == "__main__":

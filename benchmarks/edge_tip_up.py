@@ -61,18 +61,14 @@ def main() -> None:
     ap.add_argument("--angles", default="0,90", help="tip-up angles in degrees, comma-separated")
     add_trial_options(ap, 10, "the benchmark's 10")
     args = ap.parse_args()
-    try:
-        angles = [float(a) for a in args.angles.split(",")]
-    except ValueError:
-        ap.error(f"--angles: comma-separated numbers of degrees, got '{args.angles}'")
-    if any(not 0.0 <= a <= 90.0 for a in angles) or args.trials < 1:
-        ap.error("--angles must lie in 0..90 degrees and --trials be >= 1")
 
-    from hinst.experiments.sweeps import run_sweep
+    from hinst.experiments.sweeps import number_settings, run_sweep
 
-    args.settings = angles
+    angles = number_settings(ap, args.angles, "--angles", "degrees", 0, 90, "degrees", args.trials)
     label = "tip-up {:g} degrees".format
-    run_sweep(run_one, CATALOG, NEW, args, "edge_tip_up", "edge grasp", "tip", label, tipped)
+    run_sweep(
+        run_one, CATALOG, NEW, args, angles, "edge_tip_up", "edge grasp", "tip", label, tipped
+    )
 
 
 if __name__ == "__main__":

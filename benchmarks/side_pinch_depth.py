@@ -69,12 +69,23 @@ def main() -> None:
     ap.add_argument("--at-palm", default="on,off", help="the rule's settings: on, off or both")
     add_trial_options(ap, 10, "the benchmark's 10")
     args = ap.parse_args()
+
     from hinst.experiments.sweeps import on_off_settings, run_sweep
 
-    args.settings = on_off_settings(ap, args.at_palm, "--at-palm", args.trials)
+    settings = on_off_settings(ap, args.at_palm, "--at-palm", args.trials)
     label = "side pinch at the palm {}".format
-    study = "side_pinch_depth"
-    run_sweep(run_one, CATALOG, NEW, args, study, "side pinch", "at-palm", label, grip_and_slide)
+    run_sweep(
+        run_one,
+        CATALOG,
+        NEW,
+        args,
+        settings,
+        "side_pinch_depth",
+        "side pinch",
+        "at-palm",
+        label,
+        grip_and_slide,
+    )
 
 
 if __name__ == "__main__":

@@ -57,11 +57,12 @@ def main() -> None:
     ap.add_argument("--rule", default="on,off", help="the stick rule's settings: on, off or both")
     add_trial_options(ap, 10, "the benchmark's 10")
     args = ap.parse_args()
+
     from hinst.experiments.sweeps import on_off_settings, run_sweep
 
-    args.settings = on_off_settings(ap, args.rule, "--rule", args.trials)
+    rules = on_off_settings(ap, args.rule, "--rule", args.trials)
     label = "stick rule {}".format
-    run_sweep(run_one, (), NEW, args, "stick_drag", "sticks", "stick", label, grasps)
+    run_sweep(run_one, (), NEW, args, rules, "stick_drag", "sticks", "stick", label, grasps)
 
 
 if __name__ == "__main__":

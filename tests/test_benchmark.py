@@ -218,11 +218,25 @@ def test_a_scripts_sweep_stores_each_setting_apart_and_prints_its_share(tmp_path
 
     from hinst.experiments.sweeps import run_sweep
 
-    args = argparse.Namespace(trials=2, seed=0, out=str(tmp_path), jobs=1, settings=[24.0, 0.0])
+    args = argparse.Namespace(trials=2, seed=0, out=str(tmp_path), jobs=1)
+    label = "sq {:g}".format
+
+    def sweep():
+        run_sweep(
+            _judged,
+            ["notebook"],
+            ["pen"],
+            args,
+            [24.0, 0.0],
+            "x",
+            "edge pinch",
+            "squeeze",
+            label,
+            len,
+        )
+
     _RUN.clear()
-    run_sweep(
-        _judged, ["notebook"], ["pen"], args, "x", "edge pinch", "squeeze", "sq {:g}".format, len
-    )
+    sweep()
     out = capsys.readouterr().out.splitlines()
     assert out[0] == f"edge pinch, hinst, 2 objects x 2 seeds; trials: {tmp_path}"
     assert out[1].startswith("  sq 24: picked  50.0%") and out[1].endswith("of 4")
@@ -231,9 +245,7 @@ def test_a_scripts_sweep_stores_each_setting_apart_and_prints_its_share(tmp_path
     assert sorted(p.name for p in tmp_path.iterdir()) == ["squeeze-0", "squeeze-24"]
     assert len(_RUN) == 8
     _RUN.clear()
-    run_sweep(
-        _judged, ["notebook"], ["pen"], args, "x", "edge pinch", "squeeze", "sq {:g}".format, len
-    )
+    sweep()
     assert _RUN == []  # stored: a re-run runs nothing
 
 

@@ -47,6 +47,8 @@ def test_every_benchmark_script_has_a_help(script):
         ),
         ("edge_squeeze", ("--squeeze-mm", "0,60"), "--squeeze-mm must lie in 0..48 mm"),
         ("edge_squeeze", ("--trials", "0"), "--trials be >= 1"),
+        ("edge_tip_up", ("--angles", "0,120"), "--angles must lie in 0..90 degrees"),
+        ("edge_tip_up", ("--angles", "flat"), "--angles: comma-separated numbers of degrees"),
         ("side_pinch_depth", ("--at-palm", "yes"), "--at-palm: on, off or on,off (got 'yes')"),
         ("stick_drag", ("--rule", "maybe"), "--rule: on, off or on,off (got 'maybe')"),
         ("stick_drag", ("--trials", "0"), "--trials must be >= 1"),

@@ -51,6 +51,7 @@ def run_sweep(
     catalog: Iterable[str],
     new: Iterable[str],
     args,
+    settings: Iterable[float | str],
     study: str,
     heading: str,
     store_prefix: str,
@@ -59,7 +60,7 @@ def run_sweep(
 ) -> None:
     """A benchmark script's sweep, printed: the ``catalog`` names and the ``new`` held-out
     objects (file names in ``data/new_objects``) x ``args.trials`` seeds (trial k:
-    ``args.seed * 1000 + k``), once per setting in ``args.settings``, each setting stored in
+    ``args.seed * 1000 + k``), once per setting in ``settings``, each setting stored in
     ``OUT/{store_prefix}-{setting}`` (``OUT``: ``args.out`` or a folder named for the code's
     fingerprint, :func:`hinst.experiments.studies.study_dir` of ``study``). Prints a heading
     (``heading``, the counts and the folder), then per setting the share picked with its 95 %
@@ -75,7 +76,7 @@ def run_sweep(
     seeds = [args.seed * 1000 + k for k in range(args.trials)]
     out = Path(args.out) if args.out else study_dir(study)
     print(f"{heading}, hinst, {len(objects)} objects x {len(seeds)} seeds; trials: {out}")
-    for setting in args.settings:
+    for setting in settings:
         store = out / f"{store_prefix}-{_tag(setting)}"
         t = pd.DataFrame(setting_trials(run_one, objects, seeds, setting, store, args.jobs))
         print("\n".join(trial_share_lines(t, label(setting), detail)))
@@ -87,4 +88,20 @@ def on_off_settings(parser, value: str, flag: str, trials: int) -> list[str]:
     settings = value.split(",")
     if any(s not in ("on", "off") for s in settings) or trials < 1:
         parser.error(f"{flag}: on, off or on,off (got '{value}'); --trials must be >= 1")
+    return settings
+
+
+def number_settings(
+    parser, value: str, flag: str, units: str, lo: float, hi: float, bound: str, trials: int
+) -> list[float]:
+    """A script's numeric settings from ``value`` (comma-separated numbers of ``units``) for its
+    option ``flag``, each within ``lo..hi`` (``bound`` names the unit and why, e.g. "mm (two
+    pads)"); text, a number out of range, or ``trials`` under 1 is refused by name
+    (``parser.error``)."""
+    try:
+        settings = [float(s) for s in value.split(",")]
+    except ValueError:
+        parser.error(f"{flag}: comma-separated numbers of {units}, got '{value}'")
+    if any(not lo <= s <= hi for s in settings) or trials < 1:
+        parser.error(f"{flag} must lie in {lo:g}..{hi:g} {bound} and --trials be >= 1")
     return settings
