@@ -119,3 +119,16 @@ batches:
       eraser) and a small standing spool. Not looked at before its first run.
     objects: [coffee_cup_full, espresso_cup, jar_candle, pint_glass, rubber_duck, spice_jar,
               tea_cup, thermos_flask, thread_spool, whiteboard_eraser]
+  - name: "10"
+    written: "2026-12-18"
+    first_run: >-
+      hinst benchmark --objects on the batch alone (Hinst and fixed, 10 trials each), then the
+      full reproduction, both at the commit that added it, with no change to the code after it
+    note: >-
+      Written with no change to the code since the ninth batch's first run, to put the held-out
+      estimate on more objects of every class: flat things (a pocket calculator, a glazed
+      saucer, a cereal bar), heavy ones (a beer bottle, a jar of honey, a bag of rice), small
+      ones (a chestnut, a bottle cap), a large box (tissues) and a soft fruit (a clementine).
+      Not looked at before its first run.
+    objects: [beer_bottle, bottle_cap, chestnut, clementine, granola_bar, honey_jar,
+              pocket_calculator, rice_bag, saucer, tissue_box]
