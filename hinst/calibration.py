@@ -161,13 +161,15 @@ class CalibrationConfig:
     """The one-object learning: which pickups, which grips, how events are located (N m/rad, N,
     m/s, s).
 
-    The four pickups run with fixed grips of ``kp_grid`` (ascending) until every cup is lifted.
-    Two rules, stated before any run:
+    The four pickups run with fixed grips of ``kp_grid_nm_per_rad`` (ascending) until every cup
+    is lifted. ``slipping_cup`` names the cup meant to slip (1/3 full of water); the others are
+    meant to be held. Two rules, stated before any run:
 
-    * the **calibration grip** is the strongest grip of the grid that lifts the empty cup in both
-      of its pickups while the cup with water slips out in both of its own (the paper's one
-      configuration: it holds the empty cup, and the cup with water slips while it is lifted);
-      its four pickups give the events and the noise;
+    * the **calibration grip** is the strongest grip of the grid that lifts each other cup in
+      every one of its pickups while the slipping cup slips out in every one of its own (ends
+      ``not_lifted`` or ``slipped``: lost as it is lifted; a crushed or toppled cup does not
+      count as slipped) (the paper's one configuration: it holds the empty cup, and the cup
+      with water slips while it is lifted); its four pickups give the events and the noise;
     * the **fixed-force baseline's grip** is the least grip of the grid that lifts all four cups,
       times ``safety_factor`` (a margin over the least grip that held, as a person would add to
       the slip force: tens of percent; 1.5 here).
@@ -179,7 +181,8 @@ class CalibrationConfig:
         "paper_cup_water",
         "paper_cup_water",
     )
-    kp_grid: tuple[float, ...] = tuple(round(0.02 * 1.25**k, 4) for k in range(22))
+    slipping_cup: str = "paper_cup_water"
+    kp_grid_nm_per_rad: tuple[float, ...] = tuple(round(0.02 * 1.25**k, 4) for k in range(22))
     safety_factor: float = 1.5
     seed: int = 0
     contact_force_n: float = 0.01  # the sensor's detection limit
@@ -196,9 +199,17 @@ class CalibrationConfig:
     }
 
     def __post_init__(self) -> None:
-        grid = self.kp_grid
+        grid = self.kp_grid_nm_per_rad
         if not grid or any(k <= 0 for k in grid) or list(grid) != sorted(grid):
-            raise ValueError("CalibrationConfig.kp_grid: positive grips in ascending order")
+            raise ValueError(
+                "CalibrationConfig.kp_grid_nm_per_rad: positive grips in ascending order"
+            )
+        held = [c for c in self.cups if c != self.slipping_cup]
+        if self.slipping_cup not in self.cups or not held:
+            raise ValueError(
+                f"CalibrationConfig.slipping_cup {self.slipping_cup!r} must be one of the cups "
+                f"{list(self.cups)}, beside at least one cup meant to be held"
+            )
         if self.safety_factor < 1.0:
             raise ValueError("CalibrationConfig.safety_factor must be >= 1")
 
@@ -285,8 +296,10 @@ class CalibrationResult:
             "procedure": {
                 "cups": list(self.config.cups),
                 "calibration_kp_nm_per_rad": self.calibration_kp_nm_per_rad,
-                "calibration_grip_rule": "the strongest grip of the grid that lifts the empty "
-                "cup in both of its pickups while the cup with water slips out in both",
+                "slipping_cup": self.config.slipping_cup,
+                "calibration_grip_rule": "the strongest grip of the grid that lifts the other "
+                "cups in every pickup while the slipping cup slips out (not lifted, or slipped "
+                "while lifted; not crushed) in every one of its own",
                 "seed": self.config.seed,
                 "svm": f"linear kernel, C={self.config.svm_c}, balanced classes",
             },

@@ -153,8 +153,8 @@ def cmd_calibrate(args) -> int:
     if not quiet:
         print(
             f"one-object learning: {len(cfg.cups)} pickups of the paper cup (seeds {cfg.seed}.."
-            f"{cfg.seed + len(cfg.cups) - 1}) with fixed grips from {cfg.kp_grid[0]:g} N m/rad "
-            "up, until every cup is lifted"
+            f"{cfg.seed + len(cfg.cups) - 1}) with fixed grips from "
+            f"{cfg.kp_grid_nm_per_rad[0]:g} N m/rad up, until every cup is lifted"
         )
 
     def told(kp, lifted):
