@@ -84,15 +84,16 @@ class CriterionConfig:
 
     The default thresholds are the linear-SVM fit of :func:`fit_criterion` on the recorded
     calibration runs of :func:`hinst.experiments.criterion_calibration.record_calibration_runs`
-    (see there; ``calibrate_criterion()``), refitted whenever those runs change: last when the
-    robot began to aim the tongs from what it senses (it was 1.82 / 1.36 V/rad when it aimed at
-    the true places).
+    (see there; ``calibrate_criterion()``), to two decimals, refitted whenever those runs change
+    (notebook 05's full run checks it: :func:`hinst.experiments.criterion_calibration.
+    check_defaults`): last on 2026-12-18, when the fit had drifted to 3.62 / 1.46 from the 2.82 /
+    1.48 V/rad of an earlier fit (1.82 / 1.36 V/rad when the robot aimed at the true places).
     """
 
     window_ticks: int = 5
     angle_floor_rad: float = 0.004
-    rise_v_per_rad: float = 2.82
-    fall_v_per_rad: float = 1.48
+    rise_v_per_rad: float = 3.62
+    fall_v_per_rad: float = 1.46
     min_angle_change_rad: float = 0.006
     confirm_ticks: int = 2
     settle_ticks: int = 5  # after a reset, also wait this long: the pressure layer lags 80 ms

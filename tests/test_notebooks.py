@@ -48,8 +48,8 @@ def _comparison(v):
 
 def _tongs(v):
     ends = _v(v, "tongs_runs")
-    assert ends["failed to release"] == "not_released"
-    assert ends["tongs dropped"] == "tongs_dropped"
+    assert ends["opens too little (paper: failed to release)"] == "not_released"
+    assert ends["opens fully (paper: tongs dropped)"] == "tongs_dropped"
 
 
 def _teaching(v):

@@ -218,13 +218,14 @@ def test_instinct_picks_the_lemon_every_time_with_the_tongs_kept(instinct_runs):
     reason="known gap: aiming from its own estimates (the lemon and the pads 5-8 mm off, as the "
     "judge records), the release stops at the criterion's first chance, 0.24 s in, with the "
     "pads still squeezing 2 N: as the grip eases the tongs turn in the hand, and the fingers' "
-    "angle change with little fall of pressure reads as the separation. Released in 0 of seeds "
-    "0-7 with the criterion refitted on the recorded runs (1 of 8 with the previous fit: seed 4, "
-    "whose squeeze met the lemon at a lower grip); 5 of 8 when the pads' true places were used",
+    "angle change with little fall of pressure reads as the separation. Released in 1 of seeds "
+    "0-7 (seed 2) with the criterion refitted on 2026-12-18 (3.62 / 1.46 V/rad), in 0 of 8 with "
+    "the fit before it; 5 of 8 when the pads' true places were used",
 )
 def test_instinct_releases_the_lemon_with_the_tongs_kept(instinct_runs):
     released = [r for r, _ in instinct_runs if r.success]
-    assert released, [r.failure for r, _ in instinct_runs]
+    # the paper's instinct releases the object: in most runs at least
+    assert len(released) > len(instinct_runs) / 2, [r.failure for r, _ in instinct_runs]
     for r in released:  # the release stops at the criterion
         assert r.kp_release_nm_per_rad is not None
     _, trace = next((r, t) for r, t in instinct_runs if r.success)

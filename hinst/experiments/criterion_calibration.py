@@ -46,3 +46,34 @@ def calibrate_criterion(
     :class:`hinst.tooluse.CriterionConfig`.
     """
     return fit_criterion(record_calibration_runs(seeds, spec), criterion)
+
+
+class StaleCriterionError(RuntimeError):
+    """:class:`hinst.tooluse.CriterionConfig`'s default thresholds are not the fit of now."""
+
+
+def check_defaults(fit: CriterionFit, quick: bool, tolerance_v_per_rad: float = 0.01) -> str:
+    """Check that :class:`CriterionConfig`'s defaults, which every tongs run uses, are ``fit``
+    (the full fit on the three recorded runs) to two decimals; raises
+    :class:`StaleCriterionError` naming both. A quick fit (one run) is not checked: it is not
+    the fit the defaults come from."""
+    default = CriterionConfig()
+    pairs = [
+        ("contact inflection", default.rise_v_per_rad, fit.config.rise_v_per_rad),
+        ("separation inflection", default.fall_v_per_rad, fit.config.fall_v_per_rad),
+    ]
+    if quick:
+        return "quick run: the one-run fit is not the defaults' fit; not checked"
+    bad = [
+        f"{name}: default {a:g} V/rad, fitted now {b:.3f} V/rad"
+        for name, a, b in pairs
+        if abs(a - b) > tolerance_v_per_rad
+    ]
+    if bad:
+        raise StaleCriterionError(
+            "CriterionConfig's defaults (hinst/tooluse.py) are stale: " + "; ".join(bad) + ". "
+            "Set them to the fit of calibrate_criterion() and run the full reproduction again."
+        )
+    return "CriterionConfig's defaults are the fit of now: " + ", ".join(
+        f"{name} {a:g} V/rad (fitted {b:.3f})" for name, a, b in pairs
+    )

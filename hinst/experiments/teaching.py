@@ -588,15 +588,26 @@ __all__ = [
 ]
 
 
+#: Fig. S6's three runs: the policy, and the paper's outcome it stands for
+FIG_S6_RUNS = (
+    "instinct (paper: success)",
+    "opens too little (paper: failed to release)",
+    "opens fully (paper: tongs dropped)",
+)
+
+
 def figS6_runs(seed: int = 0, spec: ObjectSpec | None = None) -> dict[str, tuple]:
-    """The three outcomes of Fig. S6, each from a real run of the tongs task on the lemon:
-    success (the instinct's controlled release), failed to release (never opens enough), and
-    tongs dropped (opens fully, past the release inflection)."""
+    """The three outcomes of Fig. S6, each from a real run of the tongs task on the lemon,
+    named for the policy and the paper's outcome it stands for: the instinct's release (meant to
+    stop opening at its release inflection: the paper's success; it does not release the lemon
+    here, the README's known gap), one that never opens enough (failed to release) and one that
+    opens fully, past the release inflection (tongs dropped). How each truly ended is in its
+    result."""
     spec = spec or lemon()
     runs = {
-        "success": instinct_policy(),
-        "failed to release": ScriptedToolPolicy(ScriptedToolConfig(release=ToolLevel(1.0, 1.0))),
-        "tongs dropped": ScriptedToolPolicy(ScriptedToolConfig(release=ToolLevel(0.0, 0.08))),
+        FIG_S6_RUNS[0]: instinct_policy(),
+        FIG_S6_RUNS[1]: ScriptedToolPolicy(ScriptedToolConfig(release=ToolLevel(1.0, 1.0))),
+        FIG_S6_RUNS[2]: ScriptedToolPolicy(ScriptedToolConfig(release=ToolLevel(0.0, 0.08))),
     }
     return {name: run_tongs(policy, spec, seed=seed) for name, policy in runs.items()}
 

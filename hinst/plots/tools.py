@@ -7,7 +7,12 @@ import pandas as pd
 
 from hinst.plots._base import mark_phases, outcome_strip, plt
 
-OUTCOME_COLORS = {"success": "#27ae60", "failed to release": "#e67e22", "tongs dropped": "#c0392b"}
+#: Fig. S6's runs by the paper's outcome each stands for (the names end in it)
+OUTCOME_COLORS = {
+    "success)": "#27ae60",
+    "failed to release)": "#e67e22",
+    "tongs dropped)": "#c0392b",
+}
 
 
 def figS6_pressure_angle(runs: dict[str, tuple]):
@@ -16,7 +21,7 @@ def figS6_pressure_angle(runs: dict[str, tuple]):
     fig, axes = plt.subplots(2, 3, figsize=(15, 8))
     for col, (name, (result, trace)) in enumerate(runs.items()):
         ax = axes[0, col]
-        color = OUTCOME_COLORS.get(name, "k")
+        color = next((v for k, v in OUTCOME_COLORS.items() if name.endswith(k)), "k")
         for phase, g in trace.groupby("phase", sort=False):
             ax.plot(g.angle_sum_rad, g.pressure_sum_v, lw=1.2, label=phase)
         ev = trace[trace.criterion != 0]
@@ -53,7 +58,10 @@ def figS6_pressure_angle(runs: dict[str, tuple]):
         ax2.set_yticks([0, 0.5, 1], ["", "tongs held", "tips touch"], fontsize=7)
         one = trace.assign(finger="x")
         mark_phases([ax], one)
-    fig.suptitle("Pressure/angle criterion with tongs: success, failed to release, tongs dropped")
+    fig.suptitle(
+        "Pressure/angle criterion with tongs: three release policies (the paper's success, failed"
+        " to release, tongs dropped); each title says how the run ended"
+    )
     fig.tight_layout()
     return fig
 
