@@ -1,4 +1,4 @@
-"""Which objects the hand can hold at all: a rule on an object's true size, mass and friction.
+"""Which objects are outside the hand's reach: a rule on an object's true size, mass and friction.
 
 The benchmark reports objects outside the hand's reach apart from the rest instead of dropping
 them, so a success rate over "objects within reach" says what it covers. The rule reads the
@@ -11,7 +11,9 @@ object's spec, so it is the judge's, never the planner's (the planner sees only 
   (:attr:`hinst.grasp.GraspConfig.max_straddle_m`);
 * **too heavy**: its weight is more than friction can hold between the thumb and the fingers at
   the hand's strongest squeeze, ``m g > 2 mu F``, with ``F`` the thumb's maximum normal force
-  under the 0.5 N m joint bound (:attr:`HandReach.max_squeeze_n`);
+  under the 0.5 N m joint bound (:attr:`HandReach.max_squeeze_n`). A bound for the pinches: a
+  wrap, whose palm and every finger press too, can hold more (the held-out 1 l carton, named so,
+  was picked in most of its trials), so such an object is reported apart, not called unholdable;
 * **too thin**: lying on the table, it is so low and narrow that the pinch's pads, closing on
   it from above with their centres as low as they go (a pad's radius and 0.5 mm over the table,
   :attr:`hinst.grasp.GraspConfig.min_tip_height_m`), meet each other before they meet it

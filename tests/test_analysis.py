@@ -208,3 +208,92 @@ def test_a_benchmark_scripts_table_gives_the_share_and_each_objects_failures():
         "1",
     ]
     assert marker.split() == ["marker", "2", "of", "2", "(2", "rows)"]
+
+
+def _trials(rows) -> pd.DataFrame:
+    """Trial rows (object, controller, fault, success, out of reach) with the other columns the
+    headline functions read."""
+    t = pd.DataFrame(rows, columns=["object", "controller", "fault", "success", "out_of_reach"])
+    return t.assign(
+        failure=t.success.map(lambda ok: None if ok else "slipped"),
+        categories="heavy;slippery",
+        duration_s=6.5,
+        grasp_type="pinch",
+    )
+
+
+def test_the_pickup_headline_gives_the_rate_over_all_objects_beside_the_one_within_reach():
+    from hinst.experiments.headlines import pickup_values
+
+    rows = [(o, c, "none", True, "") for o in ("can", "cup", "egg") for c in ("hinst", "fixed")]
+    rows += [("balloon", c, "none", False, "too wide: 24 cm") for c in ("hinst", "fixed")]
+    text = pickup_values(_trials(rows))["hinst_success"]["text"]
+    assert "3 objects within reach; over all 4 objects 75.0 % (4 trials)" in text
+
+
+def test_the_comparison_counts_faults_and_the_sweep_over_the_objects_within_reach():
+    """The fault rates and the best fixed grip's gap are over the same objects as Hinst's rate
+    (the objects out of reach, which no controller picks, would lower them)."""
+    from hinst.experiments.analysis import sweep_curve, within_reach
+    from hinst.experiments.headlines import comparison_values
+
+    objects = [("can", ""), ("cup", ""), ("balloon", "too wide")]
+    table = _trials(
+        [(o, c, "none", not r, r) for o, r in objects for c in ("hinst", "fixed", "romano")]
+    )
+    faults = _trials([(o, "hinst", f, not r, r) for o, r in objects for f in ("push", "noise_3x")])
+    sweep_rows = [(o, "fixed:0.5", "none", o == "can", r) for o, r in objects]
+    sweep = sweep_curve(within_reach(_trials(sweep_rows)))
+    v = comparison_values(table, sweep, faults, table, table, table, 0.14)
+    assert v["faults"]["value"] == {"noise_3x": 1.0, "push": 1.0}
+    assert "objects within reach" in v["faults"]["text"]
+    assert "50 % (2 trials) against Hinst's 100 %: +50.0 points" in v["best_fixed"]["text"]
+
+
+def test_the_planner_headline_counts_a_command_rightly_referred_to_the_human_apart():
+    """A command the graph must not plan counts as handled when it is referred to the human;
+    the text says how many were, so "handled" is not read as "planned"."""
+    from hinst.experiments.headlines import service_values
+
+    commands = [
+        {"plan_ok": True, "source": "graph"},
+        {"plan_ok": True, "source": "need_help"},
+        {"plan_ok": False, "source": None},
+    ]
+    score = {
+        "commands": commands,
+        "totals": {
+            "n": 3,
+            "plan_success": 2,
+            "plan_success_rate": 2 / 3,
+            "executable": 1,
+            "n_planned": 1,
+        },
+    }
+    steps = pd.DataFrame(columns=["command", "call", "success", "simulated", "detail"])
+    text = service_values(score, steps, {})["planner"]["text"]
+    assert text.startswith("2/3 commands handled as expected (66.7 %: 1 rightly referred")
+    assert text.endswith("1/1 plans executable")
+
+
+def test_stale_criterion_defaults_stop_the_full_run_but_not_a_quick_one():
+    from types import SimpleNamespace
+
+    from hinst.experiments.criterion_calibration import StaleCriterionError, check_defaults
+    from hinst.tooluse import CriterionConfig
+
+    d = CriterionConfig()
+    same = SimpleNamespace(
+        config=SimpleNamespace(
+            rise_v_per_rad=d.rise_v_per_rad + 0.004, fall_v_per_rad=d.fall_v_per_rad - 0.004
+        )
+    )
+    assert "are the fit of now" in check_defaults(same, quick=False)
+    drifted = SimpleNamespace(
+        config=SimpleNamespace(
+            rise_v_per_rad=d.rise_v_per_rad + 0.8, fall_v_per_rad=d.fall_v_per_rad
+        )
+    )
+    with pytest.raises(StaleCriterionError, match="contact inflection: default"):
+        check_defaults(drifted, quick=False)
+    assert "not checked" in check_defaults(drifted, quick=True)

@@ -179,8 +179,14 @@ def pickup_values(table: pd.DataFrame) -> dict:
             + f" (success above over the other {n_obj} objects)",
         },
     }
-    for key in ("hinst_success", "fixed_success"):
-        out[key]["text"] += f", {n_obj} objects within reach"
+    n_all = table.object.nunique()
+    for key, ctrl in (("hinst_success", "hinst"), ("fixed_success", "fixed")):
+        every = table[table.controller == ctrl]
+        out[key]["all_objects"] = {"value": float(every.success.mean()), "n": len(every)}
+        out[key]["text"] += (
+            f", {n_obj} objects within reach; over all {n_all} objects "
+            f"{100 * every.success.mean():.1f} % ({len(every)} trials)"
+        )
     out["hinst_not_always"] = not_always_picked(table)
     return out
 
@@ -196,8 +202,9 @@ def comparison_values(
     fixed_kp: float,
 ) -> dict:
     """Fig. 4B: Romano, slippery/heavy, the sweep's best grip and crushing, faults, generated and
-    held-out objects, the disturbance check. ``sweep`` is
-    :func:`hinst.experiments.analysis.sweep_curve`'s table."""
+    held-out objects, the disturbance check, every rate over the objects within the hand's
+    reach. ``sweep`` is :func:`hinst.experiments.analysis.sweep_curve`'s table of the sweep's
+    trials within reach (the caller filters them: the curve is already aggregated)."""
     inside = within_reach(table)
     cats = explode_categories(inside)
 
@@ -212,6 +219,7 @@ def comparison_values(
         "hinst": float((h.failure == "crushed").mean()),
         "fixed": float((inside[inside.controller == "fixed"].failure == "crushed").mean()),
     }
+    faults = within_reach(faults)
     fault_rates = faults.groupby("fault").success.mean()
     gen = within_reach(generated)
     held = within_reach(new_objects)
@@ -258,7 +266,8 @@ def comparison_values(
             "text": (
                 f"Kp {best:g} N m/rad: {_pct(sweep.success.max())} "
                 f"({int(sweep.loc[best, 'trials'])} trials) against Hinst's {_pct(h_rate)}: "
-                f"{100 * (h_rate - sweep.success.max()):+.0f} points for Hinst"
+                f"{100 * (h_rate - sweep.success.max()):+.1f} points for Hinst, objects within "
+                "reach"
             ),
         },
         "crushing": {
@@ -276,7 +285,8 @@ def comparison_values(
                 _pct(fault_rates.get(f, float("nan")))
                 for f in ("dead_sensor", "noise_3x", "dropout_0.2s", "push")
             )
-            + f" ({int(faults.groupby('fault').size().min()) if len(faults) else 0} trials each)",
+            + f" ({int(faults.groupby('fault').size().min()) if len(faults) else 0} trials each,"
+            " objects within reach)",
         },
         "generated": {
             "value": {
@@ -366,13 +376,15 @@ def service_values(score: dict, steps: pd.DataFrame, results: dict) -> dict:
     for (text, _), r in results.items():
         done.setdefault(text, []).append(bool(r.success))
     not_sim = steps[~steps.simulated.astype(bool)] if "simulated" in steps else steps.iloc[:0]
+    # a command the graph must not plan counts as handled when it is referred to the human
+    referred = sum(r["plan_ok"] and r["source"] == "need_help" for r in score["commands"])
     return {
         "planner": {
             "value": t["plan_success_rate"],
             "n": t["n"],
-            "text": f"{t['plan_success']}/{t['n']} commands planned "
-            f"({100 * t['plan_success_rate']:.1f} %), {t['executable']}/{t['n_planned']} "
-            "plans executable",
+            "text": f"{t['plan_success']}/{t['n']} commands handled as expected "
+            f"({100 * t['plan_success_rate']:.1f} %: {referred} rightly referred to the human, "
+            f"the rest planned), {t['executable']}/{t['n_planned']} plans executable",
         },
         "service": {
             "value": {k: sum(v) / len(v) for k, v in done.items()},
