@@ -127,7 +127,9 @@ def cmd_report(args) -> int:
         if args.print:
             print(table)
             return 0
-        changed, message = update_readme(args.readme, table, check=args.check)
+        changed, message = update_readme(
+            args.readme, table, check=args.check, figures_dir=args.figures
+        )
     except ReportError as e:
         raise BadInput(str(e)) from e
     print(message)

@@ -27,6 +27,7 @@ __all__ = [
     "results_table",
     "save_values",
     "update_readme",
+    "values_folder",
 ]
 
 BEGIN = "<!-- results:begin (hinst report writes this table; do not edit by hand) -->"
@@ -63,11 +64,28 @@ def _jsonable(x):
     raise TypeError(f"not JSON: {type(x).__name__}")
 
 
+def values_folder(figures_dir: str | Path | None = None) -> Path:
+    """The folder the values are read from: ``<figures_dir>/values`` (default ``figures/``)."""
+    return Path(figures_dir or paths.FIGURES) / VALUES_DIR
+
+
 def load_values(figures_dir: str | Path | None = None) -> dict[str, dict[str, dict]]:
-    """``{notebook: {key: entry}}`` from every ``values/*.json`` under ``figures_dir``."""
-    folder = Path(figures_dir or paths.FIGURES) / VALUES_DIR
+    """``{notebook: {key: entry}}`` from every ``values/*.json`` under ``figures_dir``; a missing
+    folder, or one with no values files, raises :class:`ReportError` (the table would read
+    "not run yet" in every row)."""
+    folder = values_folder(figures_dir)
+    if not folder.is_dir():
+        raise ReportError(
+            f"{folder}: no such folder; the values are stored there by a full run (hinst reproduce)"
+        )
+    files = sorted(folder.glob("*.json"))
+    if not files:
+        raise ReportError(
+            f"{folder}: no values files (NN.json) in it; they are stored by a full run "
+            "(hinst reproduce)"
+        )
     found: dict[str, dict[str, dict]] = {}
-    for f in sorted(folder.glob("*.json")):
+    for f in files:
         try:
             doc = json.loads(f.read_text(encoding="utf-8"))
         except json.JSONDecodeError as e:
@@ -114,22 +132,29 @@ def _cell(text: str) -> str:
 
 
 def update_readme(
-    readme: str | Path | None = None, table: str | None = None, check: bool = False
+    readme: str | Path | None = None,
+    table: str | None = None,
+    check: bool = False,
+    figures_dir: str | Path | None = None,
 ) -> tuple[bool, str]:
-    """Put ``table`` between the README's markers. Returns (changed, message); with ``check``
-    the file is left alone."""
+    """Put ``table`` (default: built from the values under ``figures_dir``) between the README's
+    markers. Returns (changed, message); with ``check`` the file is left alone. ``figures_dir``
+    is the folder the message names as the table's source."""
     p = Path(readme or paths.ROOT / "README.md")
-    text = p.read_text(encoding="utf-8")
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as e:
+        raise ReportError(f"{p}: cannot read the README ({e.strerror or e})") from None
     if BEGIN not in text or END not in text:
         raise ReportError(f"{p}: the markers are missing; add the lines\n{BEGIN}\n{END}")
     head, rest = text.split(BEGIN, 1)
     _, tail = rest.split(END, 1)
     if table is None:
-        table = results_table(load_paper(), load_values())
+        table = results_table(load_paper(), load_values(figures_dir))
     new = f"{head}{BEGIN}\n{table}\n{END}{tail}"
     if new == text:
         return False, f"{p}: the results table matches the stored values"
     if check:
         return True, f"{p}: the results table differs from the stored values; run hinst report"
     write_atomic(p, new)
-    return True, f"{p}: results table rewritten from {paths.FIGURES / VALUES_DIR}/"
+    return True, f"{p}: results table rewritten from {values_folder(figures_dir)}/"

@@ -79,3 +79,37 @@ def test_cli_check_exit_codes(tmp_path, capsys):
     (figs / "values" / "03.json").write_text(json.dumps(doc))
     readme.write_text(f"{BEGIN}\n{END}\n")
     assert main(args) == 2
+
+
+def test_a_missing_or_empty_values_folder_is_refused(tmp_path):
+    with pytest.raises(ReportError, match="no such folder") as e:
+        load_values(tmp_path / "nowhere")
+    assert str(tmp_path / "nowhere" / "values") in str(e.value)
+    (tmp_path / "figs" / "values").mkdir(parents=True)
+    with pytest.raises(ReportError, match=r"no values files \(NN.json\)"):
+        load_values(tmp_path / "figs")
+
+
+def test_cli_names_the_folder_it_read_and_refuses_a_missing_one(tmp_path, capsys):
+    figs = tmp_path / "figs"
+    save_values(figs, "03", {"hinst_success": rate(9, 10)}, quick=False)
+    readme = tmp_path / "README.md"
+    readme.write_text(f"{BEGIN}\nold table\n{END}\n")
+    assert main(["report", "--figures", str(figs), "--readme", str(readme)]) == 0
+    assert f"rewritten from {figs / 'values'}/" in capsys.readouterr().out
+    readme.write_text(f"{BEGIN}\nold table\n{END}\n")
+    missing = tmp_path / "nonexistent"
+    assert main(["report", "--figures", str(missing), "--readme", str(readme)]) == 2
+    err = capsys.readouterr().err
+    assert str(missing / "values") in err and "Traceback" not in err
+    assert "old table" in readme.read_text()  # left alone, not rewritten to "not run yet"
+
+
+def test_cli_names_a_missing_readme(tmp_path, capsys):
+    figs = tmp_path / "figs"
+    save_values(figs, "03", {"hinst_success": rate(9, 10)}, quick=False)
+    missing = tmp_path / "nowhere" / "README.md"
+    args = ["report", "--figures", str(figs), "--readme", str(missing), "--check"]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert str(missing) in err and "cannot read the README" in err
