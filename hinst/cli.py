@@ -36,6 +36,19 @@ one pickup: hinst pickup --object egg --controller fixed --json
 
 
 # -- parser ----------------------------------------------------------------------------------
+def seed_type(text: str) -> int:
+    """An argparse type: a seed is a non-negative integer (numpy refuses negative ones)."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"a seed is a non-negative integer, got {text!r}"
+        ) from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"a seed is a non-negative integer, got {value}")
+    return value
+
+
 def build_parser() -> argparse.ArgumentParser:
     fmt = argparse.RawDescriptionHelpFormatter
     ap = argparse.ArgumentParser(prog="hinst", description=DESCRIPTION, formatter_class=fmt)
@@ -54,7 +67,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="short runs (what CI does): quick=True")
     p.add_argument("--only", nargs="+", metavar="NN", help="only these notebooks, e.g. 01 03")
     p.add_argument("--figures", type=Path, metavar="DIR", help="write figures here instead")
-    p.add_argument("--seed", type=int, default=0, help="base seed passed to every notebook")
+    p.add_argument("--seed", type=seed_type, default=0, help="base seed passed to every notebook")
     p.set_defaults(func=cmd_reproduce)
 
     p = sub.add_parser(
@@ -78,7 +91,7 @@ def build_parser() -> argparse.ArgumentParser:
         "fixed:KP (a fixed grip gain in N m/rad, e.g. fixed:0.5) or romano (Romano et al. "
         "2011 style slip servo); default hinst",
     )
-    p.add_argument("--seed", type=int, default=0, help="seeds start pose and sensor noise")
+    p.add_argument("--seed", type=seed_type, default=0, help="seeds start pose and sensor noise")
     p.add_argument(
         "--thresholds",
         type=Path,
@@ -123,7 +136,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="comma-separated: hinst, fixed, fixed:KP, romano (default hinst,fixed)",
     )
     p.add_argument("--trials", type=int, default=10, help="trials per object and controller")
-    p.add_argument("--seed", type=int, default=0, help="base seed")
+    p.add_argument("--seed", type=seed_type, default=0, help="base seed")
     p.add_argument("--fault", metavar="NAMES", help="comma-separated faults (default none)")
     p.add_argument(
         "--disturb",
@@ -181,7 +194,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("command_text", metavar="COMMAND", help='e.g. "serve me breakfast"')
     p.add_argument("--prefer", metavar="FOODS", help="food preference, e.g. cake,egg,orange")
-    p.add_argument("--seed", type=int, default=0, help="seeds the sensors' noise")
+    p.add_argument("--seed", type=seed_type, default=0, help="seeds the sensors' noise")
     p.add_argument(
         "--skill",
         metavar="SKILL.json",
@@ -204,7 +217,7 @@ def build_parser() -> argparse.ArgumentParser:
         "fixed-force baseline's grip is the least grip that lifts all four cups, times a safety "
         "factor. Writes data/thresholds.json, which the hinst and fixed controllers load.",
     )
-    p.add_argument("--seed", type=int, default=0, help="seed of the first pickup")
+    p.add_argument("--seed", type=seed_type, default=0, help="seed of the first pickup")
     p.add_argument(
         "--safety-factor",
         type=float,
@@ -230,7 +243,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="N",
         help="instead: write N random new objects across the catalog's ranges",
     )
-    p.add_argument("--seed", type=int, default=0, help="seed of --generate")
+    p.add_argument("--seed", type=seed_type, default=0, help="seed of --generate")
     p.add_argument("--out", type=Path, metavar="DIR", help="folder for --generate")
     p.set_defaults(func=cmd_objects)
 
@@ -267,7 +280,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--mode", type=str.lower, choices=("vt", "vht"), default="vht")
     p.add_argument("--object", default="lemon", help="the object of the demonstration")
     p.add_argument("--task", help="the skill's name for a VIDEO (default: the file's name)")
-    p.add_argument("--seed", type=int, default=0, help="the demonstration's seed")
+    p.add_argument("--seed", type=seed_type, default=0, help="the demonstration's seed")
     p.add_argument("--focal-px", type=float, help="camera focal length (default max(w, h))")
     p.add_argument("--out", type=Path, required=True, metavar="SKILL.json")
     p.add_argument("--json", action="store_true", help="print the steps (or the skill) as JSON")
@@ -285,7 +298,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("skill", type=Path, metavar="SKILL.json")
     p.add_argument("--object", default="lemon", help="strawberry, lemon, sponge_ball, bread, cake")
     p.add_argument("--mode", type=str.lower, choices=("vp", "vhp"), default="vhp")
-    p.add_argument("--seed", type=int, default=0, help="seeds the trial (sensors, camera)")
+    p.add_argument("--seed", type=seed_type, default=0, help="seeds the trial (sensors, camera)")
     p.add_argument("--json", action="store_true", help="print the steps as JSON")
     p.set_defaults(func=cmd_practice)
 

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import subprocess
 import sys
 
 import pytest
 
-from hinst.cli import main
+from hinst.cli import build_parser, main
 
 
 def run_cli(*args: str) -> subprocess.CompletedProcess:
@@ -120,3 +121,19 @@ def test_pickup_runs_fixed_kp_and_romano(name, capsys):
     assert main(["pickup", "--object", "tennis_ball", "--controller", name, "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["controller"] == name and d["duration_s"] > 3.0
+
+
+def _subcommands_with(option: str) -> list[str]:
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    return [n for n, p in sub.choices.items() if option in p._option_string_actions]
+
+
+def test_every_seed_option_refuses_a_negative_seed(capsys):
+    commands = _subcommands_with("--seed")
+    assert {"pickup", "benchmark", "reproduce", "serve", "teach", "practice"} <= set(commands)
+    for command in commands:
+        with pytest.raises(SystemExit) as e:  # refused while parsing: nothing runs
+            build_parser().parse_args([command, "--seed", "-1"])
+        assert e.value.code == 2
+        err = capsys.readouterr().err
+        assert "a seed is a non-negative integer, got -1" in err and "Traceback" not in err
