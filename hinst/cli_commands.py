@@ -55,12 +55,16 @@ def cmd_objects(args) -> int:
             f"hinst benchmark --objects {args.out}"
         )
         return 0
-    from hinst.objects import ObjectSpecError
+    from hinst.objects import CATEGORIES, ObjectSpecError
 
     try:
         cat = load_catalog(args.catalog)
     except ObjectSpecError as e:
         raise BadInput(str(e)) from e
+    if args.category is not None and args.category not in CATEGORIES:
+        raise BadInput(
+            f"--category {args.category!r}: no such category; valid: {', '.join(CATEGORIES)}"
+        )
     specs = [s for s in cat.values() if not args.category or args.category in s.categories]
     if args.json:
         print(json.dumps([s.to_dict() for s in specs], indent=1))

@@ -137,3 +137,11 @@ def test_every_seed_option_refuses_a_negative_seed(capsys):
         assert e.value.code == 2
         err = capsys.readouterr().err
         assert "a seed is a non-negative integer, got -1" in err and "Traceback" not in err
+
+
+def test_objects_unknown_category_lists_the_valid_ones(capsys):
+    from hinst.objects import CATEGORIES
+
+    assert main(["objects", "--category", "nosuch"]) == 2
+    err = capsys.readouterr().err
+    assert "'nosuch'" in err and ", ".join(CATEGORIES) in err
