@@ -234,6 +234,7 @@ def cmd_benchmark(args) -> int:
         raise BadInput(f"--objects {args.objects}: no valid object to run")
     if args.only:
         keep = set(args.only.split(","))
+        _only_known(keep, [s.name for s in specs], args.objects)
         specs = [s for s in specs if s.name in keep]
     try:
         trials = make_trials(
@@ -289,6 +290,21 @@ def cmd_benchmark(args) -> int:
     if errors:
         print(f"{len(errors)} broken object file(s) skipped (named above)", file=sys.stderr)
     return 0
+
+
+def _only_known(names, known: list[str], objects: str) -> None:
+    """``benchmark --only``: every name must be among the objects loaded, else bad input naming
+    each unknown one with its closest names (as ``pickup --object`` does)."""
+    from hinst.objects import _suggest, normalise_name
+
+    unknown = sorted(n for n in names if n and n not in known)
+    if not unknown:
+        return
+    parts = []
+    for name in unknown:
+        close = _suggest(normalise_name(name), known)
+        parts.append(f"{name!r} (closest: {', '.join(close)})" if close else repr(name))
+    raise BadInput(f"--only: unknown object(s) {'; '.join(parts)}; not in --objects {objects}")
 
 
 def _ask_stdin(question: str) -> str:

@@ -145,3 +145,12 @@ def test_objects_unknown_category_lists_the_valid_ones(capsys):
     assert main(["objects", "--category", "nosuch"]) == 2
     err = capsys.readouterr().err
     assert "'nosuch'" in err and ", ".join(CATEGORIES) in err
+
+
+def test_benchmark_only_names_unknown_objects_and_their_closest(tmp_path, capsys):
+    out = tmp_path / "b"
+    args = ["benchmark", "--controllers", "fixed", "--trials", "1", "--out", str(out)]
+    assert main([*args, "--only", "nothere,tenis_ball,egg", "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert "'nothere'" in err and "'tenis_ball' (closest: tennis_ball" in err
+    assert "'egg'" not in err and not (out / "trials.jsonl").exists()
