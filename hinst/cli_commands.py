@@ -219,6 +219,11 @@ def cmd_benchmark(args) -> int:
     from hinst.experiments.benchmark import BenchmarkError, make_trials, run_benchmark
     from hinst.objects import ObjectSpecError, load_catalog, load_objects
 
+    out = Path(args.out)
+    nearest = next(p for p in (out, *out.parents) if p.exists())  # what mkdir would build on
+    if not nearest.is_dir():
+        what = "exists and is not a folder" if nearest == out else f"{nearest} is not a folder"
+        raise BadInput(f"--out {args.out}: {what}; the results go in a folder")
     try:
         if args.objects == "catalog":
             specs, errors = list(load_catalog().values()), []

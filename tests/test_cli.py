@@ -154,3 +154,15 @@ def test_benchmark_only_names_unknown_objects_and_their_closest(tmp_path, capsys
     err = capsys.readouterr().err
     assert "'nothere'" in err and "'tenis_ball' (closest: tennis_ball" in err
     assert "'egg'" not in err and not (out / "trials.jsonl").exists()
+
+
+def test_benchmark_out_must_be_a_folder(tmp_path, capsys):
+    file = tmp_path / "results.txt"
+    file.write_text("not a folder\n")
+    args = ["benchmark", "--only", "egg", "--controllers", "fixed", "--trials", "1"]
+    assert main([*args, "--out", str(file), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert f"--out {file}: exists and is not a folder" in err and "resume" not in err
+    assert main([*args, "--out", str(file / "sub"), "--no-progress"]) == 2
+    assert f"{file} is not a folder" in capsys.readouterr().err
+    assert file.read_text() == "not a folder\n"
