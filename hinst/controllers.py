@@ -118,9 +118,13 @@ def parse_controller(name: str) -> str:
         try:
             kp = float(n.split(":", 1)[1])
         except ValueError:
-            kp = -1.0
-        if kp > 0:
+            kp = None
+        if kp is not None and kp > 0:
             return f"fixed:{kp:g}"
+        if kp is not None:
+            raise ControllerNameError(
+                f"controller '{name}': fixed:KP needs a grip gain KP > 0 N m/rad (e.g. fixed:0.5)"
+            )
     raise ControllerNameError(
         f"unknown controller '{name}'; valid: hinst, fixed, fixed:KP (a grip gain in N m/rad, "
         f"e.g. fixed:0.5), romano, or your own as package.module:ClassName"

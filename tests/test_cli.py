@@ -166,3 +166,11 @@ def test_benchmark_out_must_be_a_folder(tmp_path, capsys):
     assert main([*args, "--out", str(file / "sub"), "--no-progress"]) == 2
     assert f"{file} is not a folder" in capsys.readouterr().err
     assert file.read_text() == "not a folder\n"
+
+
+@pytest.mark.parametrize("name", ["fixed:0", "fixed:-1"])
+def test_fixed_kp_needs_a_positive_gain(name, capsys):
+    assert main(["pickup", "--object", "egg", "--controller", name]) == 2
+    err = capsys.readouterr().err
+    assert f"'{name}': fixed:KP needs a grip gain KP > 0 N m/rad" in err
+    assert "unknown controller" not in err
