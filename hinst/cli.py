@@ -88,8 +88,9 @@ def build_parser() -> argparse.ArgumentParser:
         default="hinst",
         metavar="NAME",
         help="grip controller: hinst (tactile instinct), fixed (the pre-defined grip), "
-        "fixed:KP (a fixed grip gain in N m/rad, e.g. fixed:0.5) or romano (Romano et al. "
-        "2011 style slip servo); default hinst",
+        "fixed:KP (a fixed grip gain in N m/rad, e.g. fixed:0.5), romano (Romano et al. "
+        "2011 style slip servo), or your own as package.module:ClassName (importable from "
+        "your PYTHONPATH, see the README); default hinst",
     )
     p.add_argument("--seed", type=seed_type, default=0, help="seeds start pose and sensor noise")
     p.add_argument(
@@ -119,7 +120,8 @@ def build_parser() -> argparse.ArgumentParser:
         description="Run trials (object x controller x trial x fault) on all cores, write each "
         "finished trial to OUT/trials.jsonl at once, skip the ones already there (resume), and "
         "write the tidy table OUT/results.csv. Trial k has seed SEED*1000+k for every controller "
-        "(a paired comparison). Controllers: hinst, fixed, fixed:KP (grip gain, N m/rad), romano. "
+        "(a paired comparison). Controllers: hinst, fixed, fixed:KP (grip gain, N m/rad), romano, "
+        "or your own as package.module:ClassName. "
         "Faults: none, dead_sensor, noise_3x, dropout_0.2s, push, disturb (or --disturb).",
         formatter_class=fmt,
     )
@@ -133,17 +135,21 @@ def build_parser() -> argparse.ArgumentParser:
         "--controllers",
         default="hinst,fixed",
         metavar="NAMES",
-        help="comma-separated: hinst, fixed, fixed:KP, romano (default hinst,fixed)",
+        help="comma-separated: hinst, fixed, fixed:KP, romano, package.module:ClassName "
+        "(default hinst,fixed)",
     )
-    p.add_argument("--trials", type=int, default=10, help="trials per object and controller")
+    p.add_argument(
+        "--trials", type=int, default=10, help="trials per object and controller (default 10)"
+    )
     p.add_argument("--seed", type=seed_type, default=0, help="base seed")
     p.add_argument("--fault", metavar="NAMES", help="comma-separated faults (default none)")
     p.add_argument(
         "--disturb",
         action="store_true",
         help="the disturbance check of dexterous-grasp benchmarks (DexGraspBench): after the "
-        "hold, push the held object with 10 m newtons along +-x, +-y, +-z in turn (1 s each); "
-        "it fails ('disturbed') if it moves over 5 cm or turns over 15 degrees in the hand",
+        "hold, push the held object with 10 N per kg of its mass (about its weight) along +-x, "
+        "+-y, +-z in turn (1 s each); it fails ('disturbed') if it moves over 5 cm or turns "
+        "over 15 degrees in the hand",
     )
     p.add_argument("--only", metavar="NAMES", help="only these objects (comma-separated)")
     p.add_argument(
@@ -231,7 +237,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser(
         "objects",
-        help="list the object catalog",
+        help="list the object catalog, or write random new objects (--generate)",
         description="List the catalog's objects with their properties.",
     )
     p.add_argument("--category", help="only objects in this category (e.g. fragile)")
@@ -277,12 +283,26 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("video", type=Path, nargs="?", metavar="VIDEO", help="a video of a hand")
     p.add_argument("--demo", choices=("synthetic",), help="a simulated demonstration instead")
-    p.add_argument("--mode", type=str.lower, choices=("vt", "vht"), default="vht")
-    p.add_argument("--object", default="lemon", help="the object of the demonstration")
+    p.add_argument(
+        "--mode",
+        type=str.lower,
+        choices=("vt", "vht"),
+        default="vht",
+        help="with --demo synthetic: vt follows it by vision only, vht with the instinct and "
+        "records its interaction experience in the skill (default vht)",
+    )
+    p.add_argument(
+        "--object",
+        default="lemon",
+        help="the object of the demonstration: strawberry, lemon, sponge_ball, bread, cake "
+        "(default lemon)",
+    )
     p.add_argument("--task", help="the skill's name for a VIDEO (default: the file's name)")
     p.add_argument("--seed", type=seed_type, default=0, help="the demonstration's seed")
     p.add_argument("--focal-px", type=float, help="camera focal length (default max(w, h))")
-    p.add_argument("--out", type=Path, required=True, metavar="SKILL.json")
+    p.add_argument(
+        "--out", type=Path, required=True, metavar="SKILL.json", help="write the skill here"
+    )
     p.add_argument("--json", action="store_true", help="print the steps (or the skill) as JSON")
     p.set_defaults(func=cmd_teach)
 
@@ -296,8 +316,19 @@ def build_parser() -> argparse.ArgumentParser:
         "it.",
     )
     p.add_argument("skill", type=Path, metavar="SKILL.json")
-    p.add_argument("--object", default="lemon", help="strawberry, lemon, sponge_ball, bread, cake")
-    p.add_argument("--mode", type=str.lower, choices=("vp", "vhp"), default="vhp")
+    p.add_argument(
+        "--object",
+        default="lemon",
+        help="strawberry, lemon, sponge_ball, bread, cake (default lemon)",
+    )
+    p.add_argument(
+        "--mode",
+        type=str.lower,
+        choices=("vp", "vhp"),
+        default="vhp",
+        help="vp replays the skill's recorded grips with no touch, vhp its key points with the "
+        "instinct (default vhp)",
+    )
     p.add_argument("--seed", type=seed_type, default=0, help="seeds the trial (sensors, camera)")
     p.add_argument("--json", action="store_true", help="print the steps as JSON")
     p.set_defaults(func=cmd_practice)

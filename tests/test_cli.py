@@ -174,3 +174,23 @@ def test_fixed_kp_needs_a_positive_gain(name, capsys):
     err = capsys.readouterr().err
     assert f"'{name}': fixed:KP needs a grip gain KP > 0 N m/rad" in err
     assert "unknown controller" not in err
+
+
+def test_help_states_defaults_units_and_your_own_controller(capsys):
+    def help_of(*argv: str) -> str:
+        with pytest.raises(SystemExit):
+            main([*argv, "--help"])
+        return " ".join(capsys.readouterr().out.split())  # however argparse wraps it
+
+    top = help_of()
+    assert "objects list the object catalog, or write random new objects (--generate)" in top
+    bench = help_of("benchmark")
+    assert "trials per object and controller (default 10)" in bench
+    assert "romano, package.module:ClassName (default hinst,fixed)" in bench
+    assert "10 N per kg of its mass (about its weight)" in bench and "m newtons" not in bench
+    assert "or your own as package.module:ClassName" in help_of("pickup")
+    teach = help_of("teach")
+    assert "records its interaction experience in the skill (default vht)" in teach
+    assert "bread, cake (default lemon)" in teach and "SKILL.json write the skill here" in teach
+    practice = help_of("practice")
+    assert "bread, cake (default lemon)" in practice and "(default vhp)" in practice
