@@ -55,12 +55,16 @@ def cmd_objects(args) -> int:
             f"hinst benchmark --objects {args.out}"
         )
         return 0
-    from hinst.objects import ObjectSpecError
+    from hinst.objects import CATEGORIES, ObjectSpecError
 
     try:
         cat = load_catalog(args.catalog)
     except ObjectSpecError as e:
         raise BadInput(str(e)) from e
+    if args.category is not None and args.category not in CATEGORIES:
+        raise BadInput(
+            f"--category {args.category!r}: no such category; valid: {', '.join(CATEGORIES)}"
+        )
     specs = [s for s in cat.values() if not args.category or args.category in s.categories]
     if args.json:
         print(json.dumps([s.to_dict() for s in specs], indent=1))
@@ -127,7 +131,9 @@ def cmd_report(args) -> int:
         if args.print:
             print(table)
             return 0
-        changed, message = update_readme(args.readme, table, check=args.check)
+        changed, message = update_readme(
+            args.readme, table, check=args.check, figures_dir=args.figures
+        )
     except ReportError as e:
         raise BadInput(str(e)) from e
     print(message)
@@ -213,6 +219,11 @@ def cmd_benchmark(args) -> int:
     from hinst.experiments.benchmark import BenchmarkError, make_trials, run_benchmark
     from hinst.objects import ObjectSpecError, load_catalog, load_objects
 
+    out = Path(args.out)
+    nearest = next(p for p in (out, *out.parents) if p.exists())  # what mkdir would build on
+    if not nearest.is_dir():
+        what = "exists and is not a folder" if nearest == out else f"{nearest} is not a folder"
+        raise BadInput(f"--out {args.out}: {what}; the results go in a folder")
     try:
         if args.objects == "catalog":
             specs, errors = list(load_catalog().values()), []
@@ -228,6 +239,7 @@ def cmd_benchmark(args) -> int:
         raise BadInput(f"--objects {args.objects}: no valid object to run")
     if args.only:
         keep = set(args.only.split(","))
+        _only_known(keep, [s.name for s in specs], args.objects)
         specs = [s for s in specs if s.name in keep]
     try:
         trials = make_trials(
@@ -283,6 +295,21 @@ def cmd_benchmark(args) -> int:
     if errors:
         print(f"{len(errors)} broken object file(s) skipped (named above)", file=sys.stderr)
     return 0
+
+
+def _only_known(names, known: list[str], objects: str) -> None:
+    """``benchmark --only``: every name must be among the objects loaded, else bad input naming
+    each unknown one with its closest names (as ``pickup --object`` does)."""
+    from hinst.objects import _suggest, normalise_name
+
+    unknown = sorted(n for n in names if n and n not in known)
+    if not unknown:
+        return
+    parts = []
+    for name in unknown:
+        close = _suggest(normalise_name(name), known)
+        parts.append(f"{name!r} (closest: {', '.join(close)})" if close else repr(name))
+    raise BadInput(f"--only: unknown object(s) {'; '.join(parts)}; not in --objects {objects}")
 
 
 def _ask_stdin(question: str) -> str:

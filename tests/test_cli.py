@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import argparse
 import json
 import subprocess
 import sys
 
 import pytest
 
-from hinst.cli import main
+from hinst.cli import build_parser, main
 
 
 def run_cli(*args: str) -> subprocess.CompletedProcess:
@@ -120,3 +121,76 @@ def test_pickup_runs_fixed_kp_and_romano(name, capsys):
     assert main(["pickup", "--object", "tennis_ball", "--controller", name, "--json"]) == 0
     d = json.loads(capsys.readouterr().out)
     assert d["controller"] == name and d["duration_s"] > 3.0
+
+
+def _subcommands_with(option: str) -> list[str]:
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    return [n for n, p in sub.choices.items() if option in p._option_string_actions]
+
+
+def test_every_seed_option_refuses_a_negative_seed(capsys):
+    commands = _subcommands_with("--seed")
+    assert {"pickup", "benchmark", "reproduce", "serve", "teach", "practice"} <= set(commands)
+    for command in commands:
+        with pytest.raises(SystemExit) as e:  # refused while parsing: nothing runs
+            build_parser().parse_args([command, "--seed", "-1"])
+        assert e.value.code == 2
+        err = capsys.readouterr().err
+        assert "a seed is a non-negative integer, got -1" in err and "Traceback" not in err
+
+
+def test_objects_unknown_category_lists_the_valid_ones(capsys):
+    from hinst.objects import CATEGORIES
+
+    assert main(["objects", "--category", "nosuch"]) == 2
+    err = capsys.readouterr().err
+    assert "'nosuch'" in err and ", ".join(CATEGORIES) in err
+
+
+def test_benchmark_only_names_unknown_objects_and_their_closest(tmp_path, capsys):
+    out = tmp_path / "b"
+    args = ["benchmark", "--controllers", "fixed", "--trials", "1", "--out", str(out)]
+    assert main([*args, "--only", "nothere,tenis_ball,egg", "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert "'nothere'" in err and "'tenis_ball' (closest: tennis_ball" in err
+    assert "'egg'" not in err and not (out / "trials.jsonl").exists()
+
+
+def test_benchmark_out_must_be_a_folder(tmp_path, capsys):
+    file = tmp_path / "results.txt"
+    file.write_text("not a folder\n")
+    args = ["benchmark", "--only", "egg", "--controllers", "fixed", "--trials", "1"]
+    assert main([*args, "--out", str(file), "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert f"--out {file}: exists and is not a folder" in err and "resume" not in err
+    assert main([*args, "--out", str(file / "sub"), "--no-progress"]) == 2
+    assert f"{file} is not a folder" in capsys.readouterr().err
+    assert file.read_text() == "not a folder\n"
+
+
+@pytest.mark.parametrize("name", ["fixed:0", "fixed:-1"])
+def test_fixed_kp_needs_a_positive_gain(name, capsys):
+    assert main(["pickup", "--object", "egg", "--controller", name]) == 2
+    err = capsys.readouterr().err
+    assert f"'{name}': fixed:KP needs a grip gain KP > 0 N m/rad" in err
+    assert "unknown controller" not in err
+
+
+def test_help_states_defaults_units_and_your_own_controller(capsys):
+    def help_of(*argv: str) -> str:
+        with pytest.raises(SystemExit):
+            main([*argv, "--help"])
+        return " ".join(capsys.readouterr().out.split())  # however argparse wraps it
+
+    top = help_of()
+    assert "objects list the object catalog, or write random new objects (--generate)" in top
+    bench = help_of("benchmark")
+    assert "trials per object and controller (default 10)" in bench
+    assert "romano, package.module:ClassName (default hinst,fixed)" in bench
+    assert "10 N per kg of its mass (about its weight)" in bench and "m newtons" not in bench
+    assert "or your own as package.module:ClassName" in help_of("pickup")
+    teach = help_of("teach")
+    assert "records its interaction experience in the skill (default vht)" in teach
+    assert "bread, cake (default lemon)" in teach and "SKILL.json write the skill here" in teach
+    practice = help_of("practice")
+    assert "bread, cake (default lemon)" in practice and "(default vhp)" in practice
