@@ -122,13 +122,19 @@ batches:
   - name: "10"
     written: "2026-12-18"
     first_run: >-
-      hinst benchmark --objects on the batch alone (Hinst and fixed, 10 trials each), then the
-      full reproduction, both at the commit that added it, with no change to the code after it
+      hinst benchmark --objects on the batch alone (Hinst and fixed, 10 trials each) at dd03631,
+      the commit that added it (Hinst 90 of 100, fixed 24 of 100; that store was scratch, not
+      kept); then the full reproduction after the calibration was refreshed (new thresholds in
+      data/thresholds.json, the tongs criterion refitted: every pickup's thresholds changed), no
+      grasp rule changed
     note: >-
       Written with no change to the code since the ninth batch's first run, to put the held-out
       estimate on more objects of every class: flat things (a pocket calculator, a glazed
       saucer, a cereal bar), heavy ones (a beer bottle, a jar of honey, a bag of rice), small
       ones (a chestnut, a bottle cap), a large box (tissues) and a soft fruit (a clementine).
-      Not looked at before its first run.
+      Not looked at before its first run. After it the tissue box (seed 4, slid in the wrap as
+      it was lifted and was pushed into the table as it was set down) and the honey jar (seed
+      0, lost from the side pinch, fell over, then wrapped lying in the retries) were traced;
+      no rule was made.
     objects: [beer_bottle, bottle_cap, chestnut, clementine, granola_bar, honey_jar,
               pocket_calculator, rice_bag, saucer, tissue_box]

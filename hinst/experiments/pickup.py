@@ -137,10 +137,10 @@ class PickupConfig:
     push_force_n: float = 0.0  # fault study: shove the object sideways halfway through the carry
     push_duration_s: float = 0.1
     # the disturbance check of public dexterous-grasp benchmarks (DexGraspBench / BODex: a force
-    # of 10 m newtons, about the object's weight, along +x, -x, +y, -y, +z, -z in turn, failed
-    # if the object moves more than 5 cm or turns more than 15 degrees; data/sources/
-    # hand_and_benchmarks.md): after the hold, here with gravity on and on the same grasp, each
-    # push for disturb_push_s
+    # of 10 N per kg of its mass m (10 m newtons), about its weight, along +x, -x, +y, -y, +z,
+    # -z in turn, failed if the object moves more than 5 cm or turns more than 15 degrees;
+    # data/sources/hand_and_benchmarks.md): after the hold, here with gravity on and on the same
+    # grasp, each push for disturb_push_s
     disturb: bool = False
     disturb_force_per_mass_n_per_kg: float = 10.0
     disturb_push_s: float = 1.0
