@@ -208,7 +208,10 @@ class InstinctToolPolicy:
     * lift, move: hold that grip;
     * release: lower ``kp`` by ``release_rate_per_s`` until the criterion reports the
       separation (-1), then stop there: the object is free and the tongs, still squeezed by
-      their spring, stay in the hand. It never goes below the gain that held the tool.
+      their spring, stay in the hand. It never goes below the gain that held the tool. The
+      criterion starts the release not knowing the load (``reset(stiff=None)``): a separation
+      is reported only after it has read the pinch as stiff; if it never does, the release
+      opens down to the gain that held the tool.
     """
 
     name = "instinct"
@@ -309,7 +312,12 @@ class InstinctToolPolicy:
             self._left_stop = False
             self.kp_contact = None
         elif phase is ToolPhase.RELEASE:
-            self.criterion.reset(stiff=True)  # the object is pinched: stiff
+            # the object is pinched, but whether the fingers meet it as stiff is read, not
+            # assumed: as the grip eases, the tongs can turn in the hand, the fingers' angle
+            # changing with little fall of pressure, a compliant reading while the pads still
+            # squeeze; assumed stiff, that read as the separation at the first chance and the
+            # release stopped with the object held (traced: 0 of seeds 0-7 released)
+            self.criterion.reset(stiff=None)
 
 
 # -- the episode -------------------------------------------------------------------------------

@@ -24,6 +24,11 @@ stop) a large one. The criterion is a two-state machine, *compliant* and *stiff*
   the fingers really move (``|dA| >= min_angle_change_rad``): **-1**, separation;
 * otherwise 0. A still hand (no change of either) is neither: the state is kept.
 
+After ``reset(stiff=None)`` the state is *unknown*: the first sustained reading (stiff above
+``rise_v_per_rad``, compliant below ``fall_v_per_rad`` while the fingers move) sets it without a
+report, so a change is reported only from a state that was read or known, never from one
+assumed (the release: see :class:`hinst.tool_policies.InstinctToolPolicy`).
+
 :func:`fit_criterion` sets both thresholds from recorded runs with
 :class:`hinst.calibration.ThresholdSVM`, labelling every tick from the simulation's ground
 truth: tool tip on the object (label 1, stiff) or tool moving freely (label 0, compliant).
@@ -40,7 +45,7 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
-COMPLIANT, STIFF = 0, 1
+COMPLIANT, STIFF, UNKNOWN = 0, 1, 2
 
 
 class ToolPhase(Enum):
@@ -115,18 +120,19 @@ class CriterionConfig:
 class PressureAngleCriterion:
     """Streaming dPressure/dAngle inflection detector: ``update(p, a) -> +1 / 0 / -1``."""
 
-    def __init__(self, config: CriterionConfig | None = None, stiff: bool = False) -> None:
+    def __init__(self, config: CriterionConfig | None = None, stiff: bool | None = False) -> None:
         self.config = config or CriterionConfig()
         self.reset(stiff)
 
-    def reset(self, stiff: bool = False) -> None:
-        """Start again; ``stiff`` says what the fingers press on now (e.g. a tool at its stop)."""
+    def reset(self, stiff: bool | None = False) -> None:
+        """Start again; ``stiff`` says what the fingers press on now (e.g. a tool at its stop),
+        or ``None``: not known, to be read from the first sustained ratio."""
         n = self.config.window_ticks + 1
         self._p = [0.0] * n
         self._a = [0.0] * n
         self._head = 0
         self._count = 0
-        self.state = STIFF if stiff else COMPLIANT
+        self.state = UNKNOWN if stiff is None else (STIFF if stiff else COMPLIANT)
         self._run = 0
         self.ratio = math.nan
         self.d_pressure_v = 0.0
@@ -155,6 +161,18 @@ class PressureAngleCriterion:
         self.ratio = ratio
         if self._count < n + c.settle_ticks:
             return 0  # the grip command just changed course: the sensor has not caught up
+        if self.state == UNKNOWN:
+            moving = abs(da) >= c.min_angle_change_rad
+            if ratio > c.rise_v_per_rad:
+                self._run = self._run + 1 if self._run > 0 else 1
+            elif ratio < c.fall_v_per_rad and moving:
+                self._run = self._run - 1 if self._run < 0 else -1
+            else:
+                self._run = 0
+            if abs(self._run) >= c.confirm_ticks:  # read, not a change: no report
+                self.state = STIFF if self._run > 0 else COMPLIANT
+                self._run = 0
+            return 0
         if self.state == COMPLIANT:
             self._run = self._run + 1 if ratio > c.rise_v_per_rad else 0
             if self._run >= c.confirm_ticks:

@@ -204,8 +204,8 @@ def instinct_runs():
 
 
 def test_instinct_picks_the_lemon_every_time_with_the_tongs_kept(instinct_runs):
-    """Grasping the tongs and picking the lemon with them works in every run; what fails is
-    only the release (below)."""
+    """Grasping the tongs and picking the lemon with them works in every run (the release:
+    below)."""
     steps = [r.steps for r, _ in instinct_runs]
     assert all(s[:2] == (True, True) for s in steps), steps
     assert all(r.failure in (None, "not_released") for r, _ in instinct_runs)
@@ -213,16 +213,12 @@ def test_instinct_picks_the_lemon_every_time_with_the_tongs_kept(instinct_runs):
         assert r.kp_tool_nm_per_rad < r.kp_contact_nm_per_rad
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="known gap: aiming from its own estimates (the lemon and the pads 5-8 mm off, as the "
-    "judge records), the release stops at the criterion's first chance, 0.24 s in, with the "
-    "pads still squeezing 2 N: as the grip eases the tongs turn in the hand, and the fingers' "
-    "angle change with little fall of pressure reads as the separation. Released in 1 of seeds "
-    "0-7 (seed 2) with the criterion refitted on 2026-12-18 (3.62 / 1.46 V/rad), in 0 of 8 with "
-    "the fit before it; 5 of 8 when the pads' true places were used",
-)
 def test_instinct_releases_the_lemon_with_the_tongs_kept(instinct_runs):
+    """The paper's release: open until the separation inflection, keep the tongs. (A gap until
+    2026-12-18: the criterion started the release assuming the pinch stiff, and the fingers'
+    angle change with little fall of pressure as the tongs turned in the hand read as the
+    separation at its first chance, with the pads still squeezing: 0 of seeds 0-7 released.
+    It now reads the load first, ``reset(stiff=None)``.)"""
     released = [r for r, _ in instinct_runs if r.success]
     # the paper's instinct releases the object: in most runs at least
     assert len(released) > len(instinct_runs) / 2, [r.failure for r, _ in instinct_runs]
@@ -367,3 +363,25 @@ def test_pad_b_follows_from_the_fingertips_on_its_arm():
 def test_the_robot_senses_the_pads_it_holds_within_a_centimetre():
     result, _ = run_tongs(ScriptedToolPolicy(), lemon(), seed=1)
     assert 0.0 < result.locating_error_mm["pads"] < 10.0, result.locating_error_mm
+
+
+def test_from_an_unknown_load_the_first_reading_sets_the_state_without_a_report():
+    """After reset(stiff=None) a compliant reading is not a separation and a stiff one not a
+    contact; a change from the state so read is reported."""
+    c = CriterionConfig(window_ticks=2, settle_ticks=0, confirm_ticks=2)
+    crit = PressureAngleCriterion(c, stiff=None)
+    outs = []
+    angle, pressure = 0.0, 1.0
+    for _ in range(8):  # the fingers open, the pressure barely changes: compliant
+        angle -= 0.01
+        outs.append(crit.update(pressure, angle))
+    assert outs == [0] * 8 and not crit.stiff
+    for _ in range(6):  # the angle stops, the pressure rises: stiff, a contact from compliant
+        pressure += 0.05
+        outs.append(crit.update(pressure, angle))
+    assert 1 in outs[8:] and crit.stiff
+    crit.reset(stiff=None)
+    outs = [crit.update(1.0 + 0.05 * k, 0.0) for k in range(8)]  # stiff read: no report
+    assert outs == [0] * 8 and crit.stiff
+    outs = [crit.update(1.4, -0.01 * k) for k in range(1, 9)]  # then compliant: a separation
+    assert -1 in outs

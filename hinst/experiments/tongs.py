@@ -355,7 +355,8 @@ class TongsEpisode(Episode):
         # policy runs its own copy on the same readings)
         obs = self.observer
         if phase is not self._observed_phase and phase in (ToolPhase.SQUEEZE, ToolPhase.RELEASE):
-            obs.reset(stiff=True)
+            # as the instinct's copy: the tongs at their stop (squeeze), not known (release)
+            obs.reset(stiff=True if phase is ToolPhase.SQUEEZE else None)
         self._observed_phase = phase
         out = obs.update(reading.pressure_sum_v, reading.angle_sum_rad)
         if out:
