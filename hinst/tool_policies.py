@@ -316,7 +316,7 @@ class InstinctToolPolicy:
             # assumed: as the grip eases, the tongs can turn in the hand, the fingers' angle
             # changing with little fall of pressure, a compliant reading while the pads still
             # squeeze; assumed stiff, that read as the separation at the first chance and the
-            # release stopped with the object held (traced: 0 of seeds 0-7 released)
+            # release stopped with the object held (traced: 1 of seeds 0-7 released)
             self.criterion.reset(stiff=None)
 
 

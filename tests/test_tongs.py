@@ -217,7 +217,8 @@ def test_instinct_releases_the_lemon_with_the_tongs_kept(instinct_runs):
     """The paper's release: open until the separation inflection, keep the tongs. (A gap until
     2026-12-18: the criterion started the release assuming the pinch stiff, and the fingers'
     angle change with little fall of pressure as the tongs turned in the hand read as the
-    separation at its first chance, with the pads still squeezing: 0 of seeds 0-7 released.
+    separation at its first chance, with the pads still squeezing: 1 of seeds 0-7 released
+    (0 with the criterion's fit before).
     It now reads the load first, ``reset(stiff=None)``.)"""
     released = [r for r, _ in instinct_runs if r.success]
     # the paper's instinct releases the object: in most runs at least
