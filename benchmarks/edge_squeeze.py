@@ -22,7 +22,7 @@ from __future__ import annotations
 import argparse
 
 from hinst.experiments.benchmark import add_trial_options
-from hinst.experiments.sweeps import trial_key
+from hinst.experiments.sweeps import trial_row
 
 # the objects whose plan is the edge grasp's pinch across the thickness (flat as the camera
 # sees them): the catalog's, and those of data/new_objects (their file names)
@@ -51,17 +51,14 @@ def run_one(label: str, name: str, seed: int, squeeze_mm: float) -> dict:
 
     config = PickupConfig(grasp=GraspConfig(edge_min_squeeze_m=squeeze_mm / 1000))
     result, _ = run_pickup(resolve_object(name), make_controller("hinst"), seed=seed, config=config)
-    return {
-        "key": trial_key(label, seed, squeeze_mm),
-        "object": label,
-        "seed": seed,
-        "squeeze_mm": squeeze_mm,
-        "success": result.success,
-        "failure": result.failure,
-        "retries": result.retries,
-        "peak_grip_force_n": result.peak_grip_force_n,
-        "duration_s": result.duration_s,
-    }
+    return trial_row(
+        label,
+        seed,
+        "squeeze_mm",
+        squeeze_mm,
+        result,
+        peak_grip_force_n=result.peak_grip_force_n,
+    )
 
 
 def grip(rows) -> str:

@@ -20,7 +20,7 @@ import argparse
 import math
 
 from hinst.experiments.benchmark import add_trial_options
-from hinst.experiments.sweeps import trial_key
+from hinst.experiments.sweeps import trial_row
 
 # the objects whose plan is the edge grasp (flat as the camera sees them): the catalog's, and
 # those of data/new_objects (their file names)
@@ -38,17 +38,14 @@ def run_one(label: str, name: str, seed: int, angle_deg: float) -> dict:
     spec = resolve_object(name)
     config = PickupConfig(tip_up_rad=math.radians(angle_deg))
     result, _ = run_pickup(spec, make_controller("hinst"), seed=seed, config=config)
-    return {
-        "key": trial_key(label, seed, angle_deg),
-        "object": label,
-        "seed": seed,
-        "angle_deg": angle_deg,
-        "success": result.success,
-        "failure": result.failure,
-        "retries": result.retries,
-        "tipped_up": any(t.tipped_up for t in result.tries),
-        "duration_s": result.duration_s,
-    }
+    return trial_row(
+        label,
+        seed,
+        "angle_deg",
+        angle_deg,
+        result,
+        tipped_up=any(t.tipped_up for t in result.tries),
+    )
 
 
 def tipped(rows) -> str:

@@ -23,7 +23,7 @@ from __future__ import annotations
 import argparse
 
 from hinst.experiments.benchmark import add_trial_options
-from hinst.experiments.sweeps import trial_key
+from hinst.experiments.sweeps import trial_row
 
 # the cup-shaped things whose first grasp is the pinch from the side: the catalog's, and those
 # of data/new_objects (their file names)
@@ -41,18 +41,15 @@ def run_one(label: str, name: str, seed: int, at_palm: str) -> dict:
 
     config = PickupConfig(grasp=GraspConfig(side_pinch_at_palm=at_palm == "on"))
     result, _ = run_pickup(resolve_object(name), make_controller("hinst"), seed=seed, config=config)
-    return {
-        "key": trial_key(label, seed, at_palm),
-        "object": label,
-        "seed": seed,
-        "at_palm": at_palm,
-        "success": result.success,
-        "failure": result.failure,
-        "retries": result.retries,
-        "peak_grip_force_n": result.peak_grip_force_n,
-        "hold_slide_m": result.hold_slide_m,
-        "duration_s": result.duration_s,
-    }
+    return trial_row(
+        label,
+        seed,
+        "at_palm",
+        at_palm,
+        result,
+        peak_grip_force_n=result.peak_grip_force_n,
+        hold_slide_m=result.hold_slide_m,
+    )
 
 
 def grip_and_slide(rows) -> str:

@@ -19,7 +19,7 @@ from __future__ import annotations
 import argparse
 
 from hinst.experiments.benchmark import add_trial_options
-from hinst.experiments.sweeps import trial_key
+from hinst.experiments.sweeps import trial_row
 
 NEW = ("pen", "marker")  # the sticks of data/new_objects (their file names)
 
@@ -34,17 +34,14 @@ def run_one(label: str, path: str, seed: int, rule: str) -> dict:
 
     config = PickupConfig(grasp=GraspConfig(stick_edge=rule == "on"))
     result, _ = run_pickup(resolve_object(path), make_controller("hinst"), seed=seed, config=config)
-    return {
-        "key": trial_key(label, seed, rule),
-        "object": label,
-        "seed": seed,
-        "rule": rule,
-        "success": result.success,
-        "failure": result.failure,
-        "retries": result.retries,
-        "grasp": result.tries[-1].grasp["type"],
-        "duration_s": result.duration_s,
-    }
+    return trial_row(
+        label,
+        seed,
+        "rule",
+        rule,
+        result,
+        grasp=result.tries[-1].grasp["type"],
+    )
 
 
 def grasps(rows) -> str:

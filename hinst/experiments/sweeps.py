@@ -17,6 +17,23 @@ def trial_key(label: str, seed: int, setting: float | str) -> str:
     return f"{label}|{seed}|{_tag(setting)}"
 
 
+def trial_row(label: str, seed: int, field: str, setting: float | str, result, **extra) -> dict:
+    """A script's stored row of one pickup ``result`` under ``setting`` (stored as ``field``):
+    its :func:`trial_key`, the object's label, the seed, the setting, the outcome and retries,
+    then the script's own ``extra`` columns, then the duration."""
+    return {
+        "key": trial_key(label, seed, setting),
+        "object": label,
+        "seed": seed,
+        field: setting,
+        "success": result.success,
+        "failure": result.failure,
+        "retries": result.retries,
+        **extra,
+        "duration_s": result.duration_s,
+    }
+
+
 def _tag(setting: float | str) -> str:
     """A setting as the stores name it: a number as with ``:g``."""
     return format(setting, "g") if isinstance(setting, float) else str(setting)
