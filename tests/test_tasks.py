@@ -636,18 +636,22 @@ def test_scorer_on_the_commands_file(graph: TaskGraph) -> None:
 
 def test_the_task_graph_figure_is_drawn_the_same_every_time():
     """Across processes too: set and dict orders follow the string hash seed, which differs per
-    process unless pinned."""
+    process unless pinned. The layout (the labels' positions) and the picture itself: drawn in
+    a subgraph's set order, what overlapped what changed 4 pixels of it between seeds 1 and 2."""
     import os
     import subprocess
     import sys
 
     code = (
+        "import hashlib, io\n"
         "import matplotlib; matplotlib.use('Agg')\n"
         "from hinst.plots import fig6b_task_graph\n"
         "from hinst.tasks.graph import load\n"
         "fig = fig6b_task_graph(load(), 'serve_breakfast')\n"
         "print(sorted((t.get_text(), *(round(v, 6) for v in t.get_position()))"
         " for t in fig.axes[0].texts))\n"
+        "fig.canvas.draw()\n"
+        "print(hashlib.sha256(bytes(fig.canvas.buffer_rgba())).hexdigest())\n"
     )
     outs = []
     for seed in ("1", "2"):

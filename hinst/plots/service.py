@@ -25,11 +25,14 @@ def fig6b_task_graph(graph, focus: str | None = "serve_breakfast"):
             keep |= set(g.predecessors(n)) if g.nodes[n].get("kind") == "task" else set()
         g = g.subgraph(keep)
     fig, ax = plt.subplots(figsize=(13, 8))
-    tasks = [n for n, d in g.nodes(data=True) if d.get("kind") == "task"]
-    objs = [n for n, d in g.nodes(data=True) if d.get("kind") != "task"]
-    # the layout starts from the nodes' order: sort them, so every run draws the same picture
+    # every order below is sorted, so every run draws the same picture: a subgraph's nodes and
+    # edges come in the order of a set of names, which changes with the interpreter's string
+    # hashing (PYTHONHASHSEED), and so would the layout's start and what is drawn over what
+    nodes = sorted(g.nodes, key=str)
+    tasks = [n for n in nodes if g.nodes[n].get("kind") == "task"]
+    objs = [n for n in nodes if g.nodes[n].get("kind") != "task"]
     layout_graph = nx.Graph()
-    layout_graph.add_nodes_from(sorted(g.nodes, key=str))
+    layout_graph.add_nodes_from(nodes)
     edges = {tuple(sorted((u, v), key=str)) for u, v in g.edges()}
     layout_graph.add_edges_from(sorted(edges, key=str))
     pos = nx.kamada_kawai_layout(layout_graph)
@@ -37,9 +40,11 @@ def fig6b_task_graph(graph, focus: str | None = "serve_breakfast"):
         g, pos, nodelist=tasks, node_color="#f5cba7", node_size=1700, node_shape="s", ax=ax
     )
     nx.draw_networkx_nodes(g, pos, nodelist=objs, node_color="#aed6f1", node_size=1300, ax=ax)
-    nx.draw_networkx_labels(g, pos, font_size=8, ax=ax)
+    nx.draw_networkx_labels(g, pos, labels={n: n for n in nodes}, font_size=8, ax=ax)
     for rel, (color, style) in RELATION_STYLES.items():
-        edges = [(u, v) for u, v, d in g.edges(data=True) if d.get("relation") == rel]
+        edges = sorted(
+            ((u, v) for u, v, d in g.edges(data=True) if d.get("relation") == rel), key=str
+        )
         nx.draw_networkx_edges(
             g,
             pos,
