@@ -133,7 +133,8 @@ class GraspConfig:
     # lean towards the palm: the fingers pull it into the palm (a power grasp) instead of
     # pinching it across its axis (a box's flat side would give no such pull)
     wrap_far_side: float = 0.5
-    # edge grasp: the robot's table (its edge at x = +table_half_m, top at z = 0)
+    # the robot's table, square (its edges at x, y = +-table_half_m, its top at z = 0); the edge
+    # grasp pushes towards its +x edge
     table_half_m: float = 0.45
     edge_overhang_m: float = 0.045  # push until this much of the object hangs over the edge
     push_gap_m: float = 0.01  # the push starts with the palm this far behind the object
@@ -437,6 +438,17 @@ def is_a_stick(view: Located, config: GraspConfig | None = None) -> bool:
         and (stick or strip)
         and _overhang_wanted(length, c) >= 2 * (TIP_RADIUS_M + 0.005)
     )
+
+
+def seen_on_the_table(view: Located, config: GraspConfig | None = None) -> bool:
+    """Whether the camera sees the object on the robot's table: its footprint's centre within
+    the square table (``table_half_m`` either side of its centre). (A thing whose top is not
+    above the table's top is not located at all: :class:`hinst.perception.LocateError`.) The
+    retry loop stops when it is not: a book caught on the table's edge with its middle past it
+    is not grasped there."""
+    c = config or GraspConfig()
+    x, y = view.position_world_m[0], view.position_world_m[1]
+    return max(abs(x), abs(y)) <= c.table_half_m
 
 
 def _overhang_wanted(length_m: float, c: GraspConfig, firmer: bool = False) -> float:

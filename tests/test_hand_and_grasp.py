@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from hinst.geometry import matrix_from_quaternion
-from hinst.grasp import choose_grasp, hand_orientation, matrix_to_quaternion
+from hinst.grasp import choose_grasp, hand_orientation, matrix_to_quaternion, seen_on_the_table
 from hinst.hand_model import (
     HandGeometry,
     finger_ik,
@@ -143,6 +143,15 @@ def test_the_planner_reads_only_what_the_camera_saw():
     assert "spec" not in params and not any(
         "ObjectSpec" in str(p.annotation) for p in params.values()
     )
+
+
+def test_the_robot_sees_whether_an_object_is_still_on_its_table():
+    # the retry loop's stop, from the camera alone: its footprint's centre within the square
+    # top of the table, not past an edge
+    assert seen_on_the_table(view(0.06, 0.06, 0.06))
+    assert seen_on_the_table(view(0.06, 0.06, 0.06, xy=(0.44, -0.44)))
+    assert not seen_on_the_table(view(0.06, 0.06, 0.06, xy=(0.47, 0.0)))
+    assert not seen_on_the_table(view(0.06, 0.06, 0.06, xy=(0.0, -0.46)))
 
 
 def test_a_pinch_squeezes_across_the_narrow_side():

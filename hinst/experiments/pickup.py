@@ -29,9 +29,10 @@ Outcome (decided from the simulation, never from the controller's belief):
 more than 6 cm from where the hand carries it (its offset to the palm when the grasp was made);
 an object that slides a little and is caught again is still held. Hinst retries after a failure
 it perceives itself (unexpected no contact, or no stable grasp in time), up to ``max_tries``
-attempts; a crushed object or one off the table ends the episode, and so does a retry whose
-camera, with the hand moved out of its way, no longer sees the object on the table (no attempt
-is made on an old view).
+attempts; a crushed object ends the episode (the judge's), and so does a retry whose camera,
+with the hand moved out of its way, no longer sees the object on the table
+(:func:`hinst.grasp.seen_on_the_table`; no attempt is made on an old view). Whether to retry is
+the robot's decision, from what it sees: no true pose enters it.
 """
 
 from __future__ import annotations
@@ -46,7 +47,7 @@ import numpy as np
 from hinst.controllers import GripController
 from hinst.experiments.episode import Episode, ObjectWatch
 from hinst.geometry import pivoted
-from hinst.grasp import Grasp, GraspConfig, choose_grasp
+from hinst.grasp import Grasp, GraspConfig, choose_grasp, seen_on_the_table
 from hinst.instinct import GripCommand, Phase, TactileReading
 from hinst.objects import ObjectSpec
 from hinst.perception import DepthNoise, Located, LocateError, add_depth_noise, locate_object
@@ -395,7 +396,7 @@ class PickupEpisode(Episode):
             tries.append(record)
             if record.outcome == "success" or not record.perceived_failure:
                 break
-            if record.outcome == "crushed" or self._object_off_table():
+            if record.outcome == "crushed":  # the judge's: nothing left worth picking
                 break
             if len(tries) >= self.config.max_tries:
                 break
@@ -412,6 +413,8 @@ class PickupEpisode(Episode):
                 # the hand is out of the camera's way and the object is not on the table in
                 # view (it fell off while the hand backed away): nothing to retry on
                 break
+            if not seen_on_the_table(self.view, self.config.grasp):
+                break  # the camera sees it below the table's top or beyond its edge
             self._over(grasp)
             self._reapproach(grasp)
         return tries
