@@ -186,6 +186,38 @@ batches:
       it the shoe box (0 of 10, judged not lifted, with the largest peak grip in the store) was
       traced (seed 0): it fell off the table as the palm pushed it to the edge. That led to the
       judge's fell_off_table for an object never lifted that ended an attempt off the table
-      (4f1fc6c); no grasp rule was made.
+      (4f1fc6c); no grasp rule was made. On 2026-12-25 the shoe box was traced again (seed 0,
+      with the object's pose): it was not the palm's push that put it off the table but the
+      hand's moves after it, straight from where it looked from, which passed the palm through
+      the top of the 11.5 cm box on the way to the second push (up to 280 N) and the thumb
+      through its front on the way to the edge pinch. A version that goes over the start first
+      kept it on the table (9 -> 1 of 10 off it) but picked it in none (11.5 cm leaves about 1
+      mm between the open thumb and the fingers' pads), and on 22 flat objects (10 seeds) it
+      picked 182 of 220 against 186: not adopted. The same day the fingertip pinch's resume
+      rule (PickupConfig.fingertip_resume_after_stable_s) was found on the seventh batch's C
+      cell and probed on the hazelnut, the nail polish bottle and the film canister (see the
+      twelfth batch): for it this batch is no longer unseen.
     objects: [dvd_case, film_canister, hazelnut, nail_polish_bottle, notepad_a6, peach, ramekin,
               shoe_box, stapler, usb_stick]
+  - name: "12"
+    written: "2026-12-25"
+    first_run: >-
+      the full reproduction at the commit that added the batch (notebook 04), after the
+      fingertip pinch's resume rule (PickupConfig.fingertip_resume_after_stable_s) and the retry
+      loop's stop on what the camera sees (hinst.grasp.seen_on_the_table)
+    note: >-
+      Written after that rule to test it and the rest on objects nobody had looked at: small
+      standing things it applies to (a chess pawn, a lipstick), small round ones (a bulb of
+      garlic, a plum, soft), flat things (an A5 sketchbook, a beech chopping board of 630 g, a
+      boxed jigsaw too wide to straddle either way, taken across its 5 cm), a heavy jar (peanut
+      butter), a heavy slippery ball (a snooker ball) and a shot glass. Numbers are estimates
+      from typical sizes and materials' densities, said so in each basis, but for the
+      sketchbook's ISO 216 size, the snooker ball's rule diameter and the plum's USDA size and
+      weight. Not looked at before its first run. The rule was found on the seventh batch's C
+      cell (traced, seed 1) and probed, before it was adopted, on ten held-out objects of the
+      first, fourth, sixth, seventh, tenth and eleventh batches (the eraser; the dice and the
+      lip balm; the D cell and the glass marble; the C cell; the bottle cap; the film canister,
+      the hazelnut and the nail polish bottle) and on the tissue box: for it those batches are
+      no longer unseen.
+    objects: [chess_pawn, cutting_board, garlic_bulb, jigsaw_box, lipstick, peanut_butter_jar,
+              plum, shot_glass, sketchbook_a5, snooker_ball]

@@ -435,6 +435,51 @@ def test_a_lowering_is_transport_until_it_nears_its_goal():
     assert all(z <= 0.04 + 1e-12 for ph, z in ep.seen if ph is Phase.PLACE)
 
 
+def test_a_gated_move_held_by_an_unstable_grasp_resumes_after_the_stable_wait():
+    # Episode.move(gated=True) makes no progress while the grasp is not stable; with
+    # resume_after_stable_s it resumes only once the grasp has been stable that long (the
+    # fingertip pinch's lift: Hinst's 0.4 s reference window), and a stable start moves at once
+    from types import SimpleNamespace
+
+    import numpy as np
+
+    from hinst.experiments.episode import Episode
+    from hinst.instinct import GraspState, GripCommand, Phase
+
+    class Scripted(Episode):
+        def __init__(self, stable: list[bool], resume_s: float):
+            self.hand = SimpleNamespace(position_m=np.array([0.0, 0.0, 0.0]))
+            self.script = iter(stable)
+            self.resume_after_stable_s = resume_s
+            self.z: list[float] = []
+
+        def step_tick(self, phase, mount_at=None, orient_at=None):
+            self.hand.position_m = np.array(mount_at(1.0))
+            self.z.append(float(self.hand.position_m[2]))
+            ok = next(self.script, True)
+            state = GraspState.STABLE if ok else GraspState.UNSTABLE
+            return GripCommand(0.1, 1.0, state, stable=ok)
+
+    # stable 3 ticks, unstable 2, then stable: the move stops while unstable, then waits
+    script = [True] * 3 + [False] * 2 + [True] * 100
+
+    def resumed_after(resume_s: float) -> int:
+        # ticks from the first stable reading after the unstable ones (made on tick 5) to the
+        # first tick that moves again
+        ep = Scripted(script, resume_s)
+        ep.move(Phase.LIFT, (0.0, 0.0, 0.01), 0.4)
+        moved = [k for k in range(1, len(ep.z)) if ep.z[k] > ep.z[k - 1]]
+        assert moved[:4] == [1, 2, 3, moved[3]] and moved[3] > 4  # held from tick 4 on
+        return moved[3] - 5
+
+    assert resumed_after(0.0) == 1  # on the next tick
+    assert resumed_after(0.2) == 10  # after 10 stable readings (0.2 s)
+    ep = Scripted([True] * 100, 0.4)
+    ep.move(Phase.LIFT, (0.0, 0.0, 0.01), 0.4)
+    assert ep.z[0] > 0.0  # a stable start moves at once
+    assert ep.z[-1] == 0.01 and len(ep.z) == 20
+
+
 def test_an_edge_grasped_book_is_let_go_at_the_table_and_not_dragged_off(catalog):
     # the notebook, picked at the table's edge with the thumb under it: the arm's acceleration
     # as it started down took load off the thumb, which the touch read as the touchdown, and

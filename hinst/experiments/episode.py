@@ -47,6 +47,9 @@ class Episode:
 
     tick_s: float = 0.02
     max_wait_s: float = 4.0
+    # a gated move held by a grasp that was not stable resumes once it has been stable this
+    # long (0: at once); a move that starts with a stable grasp starts at once
+    resume_after_stable_s: float = 0.0
 
     def start_clock(self) -> None:
         self.t = 0.0
@@ -133,10 +136,12 @@ class Episode:
     ) -> GripCommand:
         """Move the mount to ``goal`` along a minimum-jerk path in ``duration_s``; a gated move
         makes no progress while the last command was not stable (at most ``max_wait_s`` of
-        waiting in all). Stops early when ``until(cmd)`` is true. ``on_progress(p0, p1)`` is
-        called before each tick with the path fraction it covers. ``whole_ticks``: an ungated
-        move in exactly ``round(duration_s / tick_s)`` ticks, tick ``i`` ending at fraction
-        ``(i + 1) / n`` (else each moving tick adds ``tick_s / duration_s``). ``far``:
+        waiting in all), and, once held so, until the grasp has been stable for
+        ``resume_after_stable_s``. Stops early when ``until(cmd)`` is true.
+        ``on_progress(p0, p1)`` is called before each tick with the path fraction it covers.
+        ``whole_ticks``: an ungated move in exactly ``round(duration_s / tick_s)`` ticks, tick
+        ``i`` ending at fraction ``(i + 1) / n`` (else each moving tick adds
+        ``tick_s / duration_s``). ``far``:
         ``(phase, distance_m)``, a tick that ends farther than ``distance_m`` from the goal runs
         in that phase instead (a lowering that is transport until it nears the surface).
         ``pivot``: ``(centre_m, axis, angle_rad)``: instead of the straight line, turn the hand
@@ -171,8 +176,12 @@ class Episode:
         budget = n if whole_ticks else round((duration_s + self.max_wait_s) / self.tick_s)
         length = math.sqrt(dx * dx + dy * dy + dz * dz)
         self.move_stalled = False
+        resume_ticks = round(self.resume_after_stable_s / self.tick_s)
+        stable_run = resume_ticks  # a move starts at once if the grasp is stable
         for i in range(budget):
-            moving = cmd is None or cmd.stable or not gated
+            if cmd is not None:
+                stable_run = stable_run + 1 if cmd.stable else 0
+            moving = not gated or cmd is None or (cmd.stable and stable_run >= resume_ticks)
             p0 = progress
             if whole_ticks:
                 p0, p1 = i / n, (i + 1) / n

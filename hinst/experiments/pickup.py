@@ -77,6 +77,12 @@ class PickupConfig:
     approach_s: float = 0.7
     grasp_timeout_s: float = 2.5
     max_wait_s: float = 4.0  # a gated move may wait this long in all for a stable grasp
+    # the fingertip pinch's gated moves (the lift, the carry), once held by a grasp that was not
+    # stable, resume only when it has been stable this long: Hinst's reference window reaches
+    # 0.4 s back (as settle_after_grasp_s), and until it is past the grip raise that made the
+    # grasp stable, the pressure reads as rising and hides a slip from the vote (see
+    # hinst.experiments.episode.Episode.move); 0: at once, as every other grasp kind
+    fingertip_resume_after_stable_s: float = 0.4
     settle_after_grasp_s: float = 0.4  # hold still once stable, so the 0.4 s reference is of it
     lift_height_m: float = 0.10
     # an object pinched at its edge (the edge grasp) that reaches further beyond the pinch than
@@ -711,6 +717,9 @@ class PickupEpisode(Episode):
         top = self.hand.position_m.copy()
         self._lift_goal = top + np.array([0.0, 0.0, c.lift_height_m])
         liftoff_goal = top + np.array([0.0, 0.0, c.liftoff_height_m])
+        # this attempt's gated moves (the lift, the carry): see fingertip_resume_after_stable_s
+        fingertip = grasp.kind == "fingertip"
+        self.resume_after_stable_s = c.fingertip_resume_after_stable_s if fingertip else 0.0
         stages = (
             (Phase.LIFT, liftoff_goal, c.liftoff_s, {}),
             (Phase.LIFT, self._lift_goal, c.lift_s, {}),
