@@ -420,7 +420,7 @@ class PickupEpisode(Episode):
                 # view (it fell off while the hand backed away): nothing to retry on
                 break
             if not seen_on_the_table(self.view, self.config.grasp):
-                break  # the camera sees it below the table's top or beyond its edge
+                break  # the camera sees its middle beyond the table's edge
             self._over(grasp)
             self._reapproach(grasp)
         return tries
