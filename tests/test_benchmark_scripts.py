@@ -50,6 +50,8 @@ def test_every_benchmark_script_has_a_help(script):
         ("edge_tip_up", ("--angles", "0,120"), "--angles must lie in 0..90 degrees"),
         ("edge_tip_up", ("--angles", "flat"), "--angles: comma-separated numbers of degrees"),
         ("side_pinch_depth", ("--at-palm", "yes"), "--at-palm: on, off or on,off (got 'yes')"),
+        ("fingertip_resume", ("--wait-s", "3"), "--wait-s must lie in 0..2 s"),
+        ("fingertip_resume", ("--wait-s", "x"), "--wait-s: comma-separated numbers of seconds"),
         ("stick_drag", ("--rule", "maybe"), "--rule: on, off or on,off (got 'maybe')"),
         ("stick_drag", ("--trials", "0"), "--trials must be >= 1"),
         ("stick_drag", ("--jobs", "0"), "a number of workers is a positive integer"),
