@@ -643,7 +643,7 @@ def test_the_task_graph_figure_is_drawn_the_same_every_time():
     import sys
 
     code = (
-        "import hashlib, io\n"
+        "import hashlib\n"
         "import matplotlib; matplotlib.use('Agg')\n"
         "from hinst.plots import fig6b_task_graph\n"
         "from hinst.tasks.graph import load\n"
