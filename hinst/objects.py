@@ -73,6 +73,10 @@ class ObjectSpecError(ValueError):
         where = f"{self.source}: field '{field}'" if field is not None else self.source
         super().__init__(f"{where}: {problem}")
 
+    def __reduce__(self):
+        # rebuilt from its three parts, so a worker process can send it back whole
+        return type(self), (self.source, self.field, self.problem)
+
 
 class UnknownObjectError(KeyError):
     """An object name that is not in the catalog.

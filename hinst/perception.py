@@ -74,6 +74,10 @@ class LocateError(LookupError):
         self.reason = reason
         super().__init__(f"cannot locate {target}: {reason}")
 
+    def __reduce__(self):
+        # rebuilt from its parts, so a worker process can send it back whole
+        return type(self), (self.target, self.reason)
+
 
 @dataclass(frozen=True)
 class ShapeRule:

@@ -14,6 +14,13 @@ object's spec, so it is the judge's, never the planner's (the planner sees only 
   under the 0.5 N m joint bound (:attr:`HandReach.max_squeeze_n`). A bound for the pinches: a
   wrap, whose palm and every finger press too, can hold more (the held-out 1 l carton, named so,
   was picked in most of its trials), so such an object is reported apart, not called unholdable;
+* **too heavy for the edge pinch**: wider both ways across the table than the fingers straddle
+  from above (:attr:`hinst.grasp.GraspConfig.max_straddle_m`), it is held only by the pinch
+  across its thickness at the table's edge (the edge grasp: thumb below, fingers above, then
+  tipped up to hang from the pinch, its weight along the fingers' plane), and its weight is
+  more than ``2 mu F_edge`` (:attr:`HandReach.max_edge_squeeze_n`): measured on plates
+  of 25 x 18 cm at the highest grip gain the controllers command (``benchmarks/edge_hold.py``),
+  that pinch holds less than the thumb's bound from above;
 * **too thin**: lying on the table, it is so low and narrow that the pinch's pads, closing on
   it from above with their centres as low as they go (a pad's radius and 0.5 mm over the table,
   :attr:`hinst.grasp.GraspConfig.min_tip_height_m`), meet each other before they meet it
@@ -41,11 +48,20 @@ G_M_S2 = 9.81
 class HandReach:
     """The hand's limits the rule uses. ``max_squeeze_n``: the thumb's normal force at its
     0.5 N m joint bound in the pinch (8-10 N measured in the simulated hand; the lower end).
+    ``max_edge_squeeze_n``: the squeeze a side, ``m g / (2 mu)``, of the heaviest flat thing the
+    edge pinch holds hanging, measured on plates of 25 x 18 cm, 7, 15 and 40 mm thick, friction
+    0.35 and 0.5, at a constant grip gain of 3 N m/rad (``python benchmarks/edge_hold.py
+    --thickness-mm 7,15,40 --masses-kg 0.3,0.35,...,0.65``, 3 seeds each): the plates held in
+    most trials needed up to 4.9-6.3 N, those not held from 5.4-7.0 N; a squeeze between
+    5.61 and 5.89 N sorts the most of the 48 plates as they ended (3 wrongly: the script
+    prints it), and the rule takes 5.7 N. A bound of the hand, like ``max_squeeze_n``: the
+    constant gain is the most Hinst's and the Romano peer's grip may reach.
     ``pad_radius_m`` and ``pad_centre_height_m``: the fingertip pads and how low their centres
     go over the table."""
 
     max_width_m: float = GraspConfig().max_straddle_m
     max_squeeze_n: float = 8.0
+    max_edge_squeeze_n: float = 5.7
     pad_radius_m: float = TIP_RADIUS_M
     pad_centre_height_m: float = GraspConfig().min_tip_height_m
 
@@ -89,6 +105,15 @@ def out_of_reach(spec: ObjectSpec, reach: HandReach | None = None) -> str | None
             f"too heavy: {weight_n:.1f} N against at most {hold_n:.1f} N of friction "
             f"(2 x {spec.friction:g} x {r.max_squeeze_n:g} N)"
         )
+    if min(spec.extents_m[:2]) > r.max_width_m:  # held only across its thickness, at the edge
+        edge_n = 2 * spec.friction * r.max_edge_squeeze_n
+        if weight_n > edge_n:
+            return (
+                f"too heavy for the edge pinch: {weight_n:.1f} N against at most {edge_n:.1f} N "
+                f"of friction (2 x {spec.friction:g} x {r.max_edge_squeeze_n:g} N; "
+                f"{100 * min(spec.extents_m[:2]):.1f} cm across, only the pinch across its "
+                f"thickness holds it)"
+            )
     if not pads_meet_it(spec, r):
         return (
             f"too thin: {1000 * min(spec.extents_m[1:]):.1f} mm lying, the pads "

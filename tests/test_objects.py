@@ -380,3 +380,31 @@ def test_resolve_yaml_path_that_does_not_exist(tmp_path: Path) -> None:
     with pytest.raises(ObjectSpecError) as info:
         resolve_object(str(tmp_path / "missing.yaml"))
     assert "missing.yaml" in str(info.value)
+
+
+def _bad_object(_):
+    d = {"name": "Bad Name!", "shape": "box", "size_m": [0.05] * 3, "mass_kg": 0.1, "friction": 0.5}
+    return object_from_dict(d)
+
+
+def test_a_bad_object_error_raised_in_a_worker_reaches_the_caller_whole():
+    # a benchmark runs its pickups in worker processes: the error comes back by pickling, and
+    # an exception that cannot be rebuilt broke the pool instead ("failed to un-serialize")
+    import pickle
+
+    from joblib import Parallel, delayed
+
+    from hinst.perception import LocateError
+    from hinst.tasks.graph_file import GraphFileError
+
+    for err in (
+        ObjectSpecError("objects.yaml", "mass_kg", "must be > 0"),
+        LocateError(3, "no pixels of it in the frame"),
+        GraphFileError("graph.yaml", 7, "unknown node"),
+    ):
+        back = pickle.loads(pickle.dumps(err))
+        assert type(back) is type(err) and str(back) == str(err)
+        assert back.__dict__ == err.__dict__
+    with pytest.raises(ObjectSpecError, match="field 'name'") as info:
+        Parallel(n_jobs=2)(delayed(_bad_object)(k) for k in range(2))
+    assert info.value.field == "name"

@@ -31,6 +31,23 @@ def test_wide_heavy_and_fitting_objects():
     assert out_of_reach(_spec(mass_kg=0.8, friction=0.3), reach).startswith("too heavy")
 
 
+def test_a_wide_flat_thing_is_held_by_the_edge_pinch_bound():
+    # 25 x 18 cm: wider both ways than the fingers straddle, so only the pinch across its
+    # thickness holds it; at 5 N a side and mu 0.35 that is 3.5 N of friction: a 0.35 kg plate
+    # (3.4 N) is held, a 0.4 kg one (3.9 N) is not, as in benchmarks/edge_hold.py's 7 mm plates
+    reach = HandReach(max_width_m=0.126, max_squeeze_n=8.0, max_edge_squeeze_n=5.0)
+    plate = {"size_m": [0.25, 0.18, 0.007], "friction": 0.35}
+    assert out_of_reach(_spec(mass_kg=0.35, **plate), reach) is None
+    why = out_of_reach(_spec(mass_kg=0.4, **plate), reach)
+    assert why.startswith("too heavy for the edge pinch") and "2 x 0.35 x 5 N" in why
+    # the same mass in a plate narrow enough to straddle from above meets the pinch's 8 N bound
+    assert out_of_reach(_spec(mass_kg=0.4, size_m=[0.25, 0.1, 0.007], friction=0.35), reach) is None
+    # the defaults: the held-out tablet (477 g, anodised aluminium) is out, the jigsaw box in
+    tablet = _spec(mass_kg=0.477, size_m=[0.2486, 0.1795, 0.007], friction=0.35)
+    assert out_of_reach(tablet).startswith("too heavy for the edge pinch")
+    assert out_of_reach(_spec(mass_kg=0.5, size_m=[0.35, 0.25, 0.05], friction=0.5)) is None
+
+
 def test_a_thing_lying_lower_and_narrower_than_the_pads_meet_is_too_thin():
     # pads of 12 mm radius, centres 12.5 mm over the table: they meet each other 24 mm apart,
     # and a round thing lying is touched first only if thicker than 12.5^2 / 24.5 = 6.38 mm

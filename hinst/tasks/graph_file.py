@@ -91,6 +91,10 @@ class GraphFileError(GraphError):
         where = f"{self.source}, line {line}" if line is not None else self.source
         super().__init__(f"{where}: {problem}")
 
+    def __reduce__(self):
+        # rebuilt from its three parts, so a worker process can send it back whole
+        return type(self), (self.source, self.line, self.problem)
+
 
 def is_str_list(value: Any) -> bool:
     """True if ``value`` is a list of non-blank strings."""
