@@ -76,6 +76,11 @@ batches:
       and the first version of the fingertip pinch at 3/4 of a flat-topped lump's height (on
       the 9 V battery and the wine cork, seeds 0-9: 9 and 10 of 10 either way); its bounded
       version, adopted later (see the seventh batch), leaves their grasps as they were.
+      On 2026-12-25 the tablet was traced again (Hinst and a constant gain of 3 N m/rad, seed
+      0, contacts in its own frame) and run with constant grips (benchmarks/edge_heavy.py):
+      not held at any gain, so the edge pinch's hold was measured on plates
+      (benchmarks/edge_hold.py) and the reach rule now names it too heavy for the edge pinch
+      (hinst.reach.HandReach.max_edge_squeeze_n): for that rule this batch is no longer unseen.
     objects: [battery_9v, bread_roll, d_battery, glass_marble, grapefruit, passport,
               rolled_socks, tablet, tomato_tin, wine_cork]
   - name: "7"
@@ -219,5 +224,26 @@ batches:
       lip balm; the D cell and the glass marble; the C cell; the bottle cap; the film canister,
       the hazelnut and the nail polish bottle) and on the tissue box: for it those batches are
       no longer unseen.
+      After its first run the chopping board and the jigsaw box were traced (Hinst, seeds 0
+      and 2) and run with constant grips (benchmarks/edge_heavy.py, seeds 0-3): the jigsaw box
+      was picked in 4 of 4 trials at a constant 3 N m/rad and in none by Hinst, the chopping
+      board in none at any gain. The edge pinch's hold measured on plates then named the
+      chopping board too heavy for the edge pinch (hinst.reach.HandReach.max_edge_squeeze_n):
+      for that rule this batch is no longer unseen.
     objects: [chess_pawn, cutting_board, garlic_bulb, jigsaw_box, lipstick, peanut_butter_jar,
               plum, shot_glass, sketchbook_a5, snooker_ball]
+  - name: "13"
+    written: "2026-12-25"
+    first_run: >-
+      the full reproduction at the commit that added the batch (notebook 04), after the reach
+      rule's bound for the edge pinch (hinst.reach.HandReach.max_edge_squeeze_n)
+    note: >-
+      Written after that rule to test it and the rest on objects nobody had looked at: flat
+      things (a 13-inch laptop, a cork place mat, a paper plate), a stick (a toothbrush), a
+      small low cube (a sugar cube), lumps (a computer mouse, an onion), a cup-shaped thing (a
+      terracotta flower pot), a heavy lying cylinder (a 0.5 kg hand weight) and a soft one (a
+      bagel). Numbers are estimates from typical sizes and materials' densities, said so in
+      each basis, but for the laptop's and the mouse's makers' specifications and the onion's
+      and the bagel's USDA sizes and weights. Not looked at before its first run.
+    objects: [bagel, computer_mouse, dumbbell_0_5kg, flower_pot, laptop_13in, onion, paper_plate,
+              place_mat, sugar_cube, toothbrush]
