@@ -89,8 +89,8 @@ def pads_meet_it(spec: ObjectSpec, reach: HandReach | None = None) -> bool:
 
 
 def out_of_reach(spec: ObjectSpec, reach: HandReach | None = None) -> str | None:
-    """Why the hand cannot hold ``spec`` ("too wide: ...", "too heavy: ..." or "too thin:
-    ..."), or None."""
+    """Why the hand cannot hold ``spec`` ("too wide: ...", "too heavy: ...", "too heavy for the
+    edge pinch: ..." or "too thin: ..."), or None."""
     r = reach or HandReach()
     thinnest = min(spec.extents_m)
     if thinnest > r.max_width_m:

@@ -33,8 +33,9 @@ def test_wide_heavy_and_fitting_objects():
 
 def test_a_wide_flat_thing_is_held_by_the_edge_pinch_bound():
     # 25 x 18 cm: wider both ways than the fingers straddle, so only the pinch across its
-    # thickness holds it; at 5 N a side and mu 0.35 that is 3.5 N of friction: a 0.35 kg plate
-    # (3.4 N) is held, a 0.4 kg one (3.9 N) is not, as in benchmarks/edge_hold.py's 7 mm plates
+    # thickness holds it; with a bound of 5 N a side (the default is 5.7 N) and mu 0.35 that is
+    # 3.5 N of friction: a 0.35 kg plate (3.4 N) is held, a 0.4 kg one (3.9 N) is not, as
+    # benchmarks/edge_hold.py's 7 mm plates ended
     reach = HandReach(max_width_m=0.126, max_squeeze_n=8.0, max_edge_squeeze_n=5.0)
     plate = {"size_m": [0.25, 0.18, 0.007], "friction": 0.35}
     assert out_of_reach(_spec(mass_kg=0.35, **plate), reach) is None
