@@ -244,6 +244,10 @@ batches:
       terracotta flower pot), a heavy lying cylinder (a 0.5 kg hand weight) and a soft one (a
       bagel). Numbers are estimates from typical sizes and materials' densities, said so in
       each basis, but for the laptop's and the mouse's makers' specifications and the onion's
-      and the bagel's USDA sizes and weights. Not looked at before its first run.
+      and the bagel's USDA sizes and weights. Not looked at before its first run. After it the
+      sugar cube, never picked, was run at constant grips with the other low boxes never picked
+      (scratch, seeds 0-3): 1 of 4 trials at 1 N m/rad and 1 of 4 at 3 N m/rad, against 0 of 4
+      for the LEGO brick and the USB stick at either gain and 4 of 4 for the 12 mm eraser at 3.
+      No rule was made.
     objects: [bagel, computer_mouse, dumbbell_0_5kg, flower_pot, laptop_13in, onion, paper_plate,
               place_mat, sugar_cube, toothbrush]
