@@ -21,89 +21,8 @@ Usage: python benchmarks/edge_hold.py [--thickness-mm 7,15] [--friction 0.35,0.5
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
 from hinst.experiments.benchmark import add_trial_options
-
-LENGTH_M, WIDTH_M = 0.25, 0.18
-G_M_S2 = 9.81
-
-
-def plate(thickness_mm: float, friction: float, mass_kg: float):
-    """A plate of ``LENGTH_M`` x ``WIDTH_M`` and the given thickness, friction and mass."""
-    from hinst.objects import object_from_dict
-
-    name = f"plate_{thickness_mm:g}mm_mu{friction:g}_{mass_kg:g}kg".replace(".", "p")
-    return object_from_dict(
-        {
-            "name": name,
-            "shape": "box",
-            "size_m": [LENGTH_M, WIDTH_M, thickness_mm / 1000],
-            "mass_kg": mass_kg,
-            "friction": friction,
-            "categories": ["large"],
-        },
-        "benchmarks/edge_hold.py",
-    )
-
-
-def run_one(key: str, thickness_mm: float, friction: float, mass_kg: float, seed: int, kp: float):
-    """One pickup of a plate with the constant grip gain ``kp``."""
-    from hinst.controllers import make_controller
-    from hinst.experiments.pickup import run_pickup
-
-    result, _ = run_pickup(
-        plate(thickness_mm, friction, mass_kg), make_controller(f"fixed:{kp:g}"), seed=seed
-    )
-    return {
-        "key": key,
-        "thickness_mm": thickness_mm,
-        "friction": friction,
-        "mass_kg": mass_kg,
-        "seed": seed,
-        "kp": kp,
-        "success": result.success,
-        "failure": result.failure,
-        "grasp": result.tries[-1].grasp["type"],
-        "tipped_up": result.tries[-1].tipped_up,
-        "duration_s": result.duration_s,
-    }
-
-
-def bound_lines(t) -> list[str]:
-    """Per plate: the trials held at each mass and the squeeze per side it needed."""
-    lines = []
-    for (thick, mu), rows in t.groupby(["thickness_mm", "friction"]):
-        held = rows.groupby("mass_kg").success.agg(["sum", "count"])
-        cells = "  ".join(f"{m:g} kg {int(r['sum'])}/{int(r['count'])}" for m, r in held.iterrows())
-        most = held["sum"] > held["count"] / 2
-        need = {m: m * G_M_S2 / (2 * mu) for m in held.index}
-        heaviest = max((m for m in held.index if most[m]), default=None)
-        lightest = min((m for m in held.index if not most[m]), default=None)
-        said = []
-        if heaviest is not None:
-            said.append(f"held in most up to {heaviest:g} kg ({need[heaviest]:.1f} N a side)")
-        if lightest is not None:
-            said.append(f"not from {lightest:g} kg ({need[lightest]:.1f} N a side)")
-        lines.append(f"  {thick:g} mm, mu {mu:g}: {cells}")
-        lines.append(f"      {'; '.join(said)}")
-    return lines
-
-
-def separating_squeeze(t) -> tuple[float, float, int, int]:
-    """The squeezes a side ``F`` that sort the most plate settings (a thickness, friction and
-    mass) as they ended, a setting counted held if held in most of its trials and called held
-    if it needs no more than F, ``m g / (2 mu) <= F``: (the range's low end, its high end, how
-    many settings it sorts wrongly, how many there are). The candidates lie between the
-    settings' needed squeezes, in turn; of ranges that tie, the lowest."""
-    settings = t.groupby(["thickness_mm", "friction", "mass_kg"]).success.agg(["sum", "count"])
-    need = [m * G_M_S2 / (2 * mu) for _, mu, m in settings.index]
-    held = list(settings["sum"] > settings["count"] / 2)
-    steps = sorted(set(need))
-    ranges = list(zip(steps, steps[1:], strict=False))
-    wrong = [sum((n <= lo) != h for n, h in zip(need, held, strict=True)) for lo, _ in ranges]
-    k = wrong.index(min(wrong))
-    return ranges[k][0], ranges[k][1], wrong[k], len(need)
 
 
 def main() -> None:
@@ -125,29 +44,30 @@ def main() -> None:
     if not args.kp > 0:
         ap.error("--kp must be > 0 N m/rad")
 
-    import pandas as pd
+    from hinst.experiments import edge_hold
 
-    from hinst.experiments.benchmark import TrialStore
-    from hinst.experiments.studies import study_dir
-
-    seeds = [args.seed * 1000 + k for k in range(args.trials)]
-    out = Path(args.out) if args.out else study_dir("edge_hold")
-    calls = {}
-    for t in thick:
-        for mu in frictions:
-            for m in masses:
-                for s in seeds:
-                    key = f"{t:g}|{mu:g}|{m:g}|{s}|{args.kp:g}"
-                    calls[key] = (run_one, key, t, mu, m, s, args.kp)
+    n = len(thick) * len(frictions) * len(masses) * trials
+    length, width = 100 * edge_hold.PLATE_LENGTH_M, 100 * edge_hold.PLATE_WIDTH_M
     print(
-        f"edge pinch, constant gain {args.kp:g} N m/rad, plates {100 * LENGTH_M:g} x "
-        f"{100 * WIDTH_M:g} cm, {len(calls)} pickups; trials: {out}"
+        f"edge pinch, constant gain {args.kp:g} N m/rad, plates {length:g} x {width:g} cm, "
+        f"{n} pickups"
     )
-    rows = pd.DataFrame(TrialStore(out / "plates").fill(calls, args.jobs))
-    print("\n".join(bound_lines(rows)))
-    lo, hi, wrong, n = separating_squeeze(rows)
+    t = edge_hold.edge_hold_trials(
+        thick, frictions, masses, trials, args.seed, args.kp, args.out, args.jobs
+    )
+    for b in edge_hold.plate_bounds(t).itertuples():
+        print(f"  {b.thickness_mm:g} mm, mu {b.friction:g}: {b.trials}")
+        said = []
+        if b.held_up_to_kg == b.held_up_to_kg:  # not NaN
+            said.append(
+                f"held in most up to {b.held_up_to_kg:g} kg ({b.held_up_to_n:.1f} N a side)"
+            )
+        if b.not_held_from_kg == b.not_held_from_kg:
+            said.append(f"not from {b.not_held_from_kg:g} kg ({b.not_held_from_n:.1f} N a side)")
+        print(f"      {'; '.join(said)}")
+    lo, hi, wrong, total = edge_hold.separating_squeeze(t)
     print(
-        f"  the squeeze a side that sorts the most of the {n} plates as they ended: "
+        f"  the squeeze a side that sorts the most of the {total} plates as they ended: "
         f"between {lo:.2f} and {hi:.2f} N ({wrong} sorted wrongly)"
     )
 

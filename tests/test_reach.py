@@ -88,3 +88,27 @@ def test_tables_report_out_of_reach_objects_apart():
     by = success_by_grasp(t)
     assert by.loc[("hinst", "wrap"), "success"] == 1.0
     assert by.loc[("fixed", "none"), "trials"] == 1
+
+
+def test_the_edge_pinch_bound_is_the_squeeze_that_sorts_the_plates():
+    from hinst.experiments.edge_hold import needed_squeeze_n, plate_bounds, separating_squeeze
+
+    # two plates of mu 0.5 (needed squeeze = m g): held up to 0.5 kg and up to 0.55 kg; one
+    # setting (0.45 kg of the first) lost in 2 of 3 trials, against the rest
+    rows = []
+    for thick, held_to, lost in ((7, 0.5, {0.45}), (15, 0.55, set())):
+        for m in (0.4, 0.45, 0.5, 0.55, 0.6):
+            for seed in range(3):
+                ok = m <= held_to and not (m in lost and seed < 2)
+                rows.append({"thickness_mm": thick, "friction": 0.5, "mass_kg": m, "success": ok})
+    t = pd.DataFrame(rows)
+    lo, hi, wrong, n = separating_squeeze(t)
+    # F between 0.5 and 0.55 kg's squeezes sorts all but two (the first plate's lost 0.45 kg and
+    # the second's held 0.55 kg); so does F between 0.55 and 0.6 kg's (the lost 0.45 and 0.55 kg
+    # of the first): of ranges that tie, the lowest
+    assert n == 10 and wrong == 2
+    assert (lo, hi) == (needed_squeeze_n(0.5, 0.5), needed_squeeze_n(0.55, 0.5))
+    b = plate_bounds(t).set_index("thickness_mm")
+    assert b.loc[7, "held_up_to_kg"] == 0.5 and b.loc[7, "not_held_from_kg"] == 0.45
+    assert b.loc[15, "held_up_to_kg"] == 0.55 and b.loc[15, "not_held_from_kg"] == 0.6
+    assert abs(b.loc[15, "held_up_to_n"] - 0.55 * 9.81) < 1e-9

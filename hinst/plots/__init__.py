@@ -8,6 +8,7 @@ from hinst.plots._base import FINGER_COLORS, save
 from hinst.plots.pickups import (
     fig4a_success,
     fig4b_comparison,
+    fig_edge_hold,
     fig_held_out_batches,
     fig_push_margin,
     fig_robustness,
@@ -28,6 +29,7 @@ __all__ = [
     "fig3cde_cognition",
     "fig4a_success",
     "fig4b_comparison",
+    "fig_edge_hold",
     "fig5b_step_success",
     "fig_release_by_contact_grip",
     "fig6b_task_graph",

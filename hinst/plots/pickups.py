@@ -316,3 +316,35 @@ def fig_tradeoff(sweep_table: pd.DataFrame, table: pd.DataFrame):
     ax.legend(fontsize=7)
     fig.tight_layout()
     return fig
+
+
+def fig_edge_hold(trials: pd.DataFrame, bound_n: float, separating_n: tuple[float, float]):
+    """The edge pinch's hold (:mod:`hinst.experiments.edge_hold`): the share of trials each
+    plate was held in, against the squeeze a side its weight needs (``m g / (2 mu)``), one line
+    per thickness and friction; the range of squeezes that sorts the most plates as they ended
+    shaded, and the reach rule's bound (``bound_n``) marked."""
+    from hinst.experiments.edge_hold import needed_squeeze_n
+
+    fig, ax = plt.subplots(figsize=(7, 3.4))
+    ax.axvspan(*separating_n, color="#f1c40f", alpha=0.3, label="sorts the most plates")
+    ax.axvline(bound_n, color="k", ls="--", lw=1, label=f"reach rule's bound: {bound_n:g} N")
+    styles = {7.0: "o", 15.0: "s", 40.0: "^"}
+    colors = {0.35: "#2980b9", 0.5: "#c0392b"}
+    for (thick, mu), g in trials.groupby(["thickness_mm", "friction"]):
+        share = g.groupby("mass_kg").success.mean()
+        x = needed_squeeze_n(share.index.to_numpy(float), mu)
+        ax.plot(
+            x,
+            share.to_numpy(float),
+            marker=styles.get(thick, "D"),
+            color=colors.get(mu, "#7f8c8d"),
+            lw=1,
+            label=f"{thick:g} mm, mu {mu:g}",
+        )
+    ax.set_xlabel("squeeze a side the plate's weight needs, m g / (2 mu) (N)")
+    ax.set_ylabel("share of trials held")
+    ax.set_ylim(-0.05, 1.05)
+    ax.set_title("the edge pinch at a constant grip gain: 25 x 18 cm plates")
+    ax.legend(fontsize=7, loc="lower left", ncol=2)
+    fig.tight_layout()
+    return fig
