@@ -44,6 +44,8 @@ def main() -> None:
     if not args.kp > 0:
         ap.error("--kp must be > 0 N m/rad")
 
+    import pandas as pd
+
     from hinst.experiments import edge_hold
 
     n = len(thick) * len(frictions) * len(masses) * trials
@@ -58,11 +60,11 @@ def main() -> None:
     for b in edge_hold.plate_bounds(t).itertuples():
         print(f"  {b.thickness_mm:g} mm, mu {b.friction:g}: {b.trials}")
         said = []
-        if b.held_up_to_kg == b.held_up_to_kg:  # not NaN
+        if pd.notna(b.held_up_to_kg):
             said.append(
                 f"held in most up to {b.held_up_to_kg:g} kg ({b.held_up_to_n:.1f} N a side)"
             )
-        if b.not_held_from_kg == b.not_held_from_kg:
+        if pd.notna(b.not_held_from_kg):
             said.append(f"not from {b.not_held_from_kg:g} kg ({b.not_held_from_n:.1f} N a side)")
         print(f"      {'; '.join(said)}")
     lo, hi, wrong, total = edge_hold.separating_squeeze(t)

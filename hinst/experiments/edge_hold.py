@@ -17,6 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from hinst.objects import ObjectSpec, object_from_dict
+from hinst.reach import G_M_S2
 
 __all__ = [
     "PLATE_LENGTH_M",
@@ -29,7 +30,6 @@ __all__ = [
 ]
 
 PLATE_LENGTH_M, PLATE_WIDTH_M = 0.25, 0.18
-G_M_S2 = 9.81
 
 
 def plate(thickness_mm: float, friction: float, mass_kg: float) -> ObjectSpec:
